@@ -1,0 +1,73 @@
+#pragma once
+// Loading a world file: YAML text -> merged config tree (includes, --set overrides) -> strict
+// read into WorldSpec -> semantic validation. Every error is a SpecError whose message is
+// "file:line:col: key.path: expected ..., got ..." so users can jump straight to the mistake.
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/spec/world_spec.h"
+
+namespace auvsim {
+
+struct SourceLocation {
+  std::string file;  // world file path as given, or "<command line>" for --set
+  int line = 0;      // 1-based
+  int column = 0;    // 1-based
+};
+
+// Where each dotted key path ("obstacles[2].ellipsoid.radii") was written.
+class SourceMap {
+ public:
+  void Set(const std::string& path, SourceLocation location);
+  // The location of `path`, or of its nearest recorded ancestor, or of the file itself.
+  SourceLocation Find(const std::string& path) const;
+
+ private:
+  std::map<std::string, SourceLocation> locations_;
+  std::string root_file_;
+};
+
+class SpecError : public std::runtime_error {
+ public:
+  SpecError(const SourceLocation& where, const std::string& key_path, const std::string& message);
+  const SourceLocation& where() const { return where_; }
+  const std::string& key_path() const { return key_path_; }
+
+ private:
+  SourceLocation where_;
+  std::string key_path_;
+};
+
+struct LoadedWorld {
+  WorldSpec spec;
+  SourceMap locations;
+  std::filesystem::path file;
+};
+
+// `overrides` are "dotted.key.path=value" strings; the value is parsed as YAML.
+LoadedWorld LoadWorldFile(const std::filesystem::path& file,
+                          const std::vector<std::string>& overrides = {});
+// Same for in-memory text (tests, fuzzing); includes resolve relative to `base_dir`.
+LoadedWorld LoadWorldString(std::string_view yaml, const std::string& display_name,
+                            const std::vector<std::string>& overrides = {},
+                            const std::filesystem::path& base_dir = ".");
+
+// The fully resolved world (every default filled in) as YAML that loads back to the same spec.
+std::string WriteWorldYaml(const WorldSpec& spec);
+
+// Sizes of the MPC prediction models, used to validate Q, R, S and the bounds.
+struct MpcModelDims {
+  int states = 0;
+  int inputs = 0;
+};
+// tracking_6dof: x = [u v w p q r x y z phi theta psi], u' in R^6 (accelerations).
+// horizontal:    x = [u v r x y psi], u = [T_prop, delta_r].
+// 3d:            x = [u v w q r x y z theta psi], u = [T_prop, delta_r, delta_s].
+MpcModelDims MpcDims(std::string_view model);
+
+}  // namespace auvsim

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs auvsim's build and run dependencies from Debian packages (idempotent, non-interactive).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config ninja-build
+  libbullet-dev libeigen3-dev coinor-libipopt-dev libfcl-dev libccd-dev
+  libosmesa6-dev libassimp-dev libstb-dev libyaml-cpp-dev
+  libplplot-dev plplot-driver-cairo ffmpeg
+  nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
