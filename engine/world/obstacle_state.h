@@ -11,13 +11,13 @@ namespace auvsim {
 enum class ObstacleKind { kEllipsoid, kCylinder, kMesh };
 
 struct ObstacleState {
-  int id = 0;                     // index in WorldSpec::obstacles
+  int id = 0;  // index in WorldSpec::obstacles
   ObstacleKind kind = ObstacleKind::kEllipsoid;
-  Vec3 center = Vec3::Zero();     // ellipsoid/cylinder centre, or the mesh's current position
-  Vec3 velocity = Vec3::Zero();   // NED velocity now (zero when not moving)
+  Vec3 center = Vec3::Zero();           // ellipsoid/cylinder centre, or the mesh's current position
+  Vec3 velocity = Vec3::Zero();         // NED velocity now (zero when not moving)
   Vec3 motion_velocity = Vec3::Zero();  // velocity it moves with once triggered
   bool moving = false;
-  bool finished = false;          // has stopped for good ("passed" rule)
+  bool finished = false;  // has stopped for good ("passed" rule)
 };
 
 using ObstacleStates = std::vector<ObstacleState>;

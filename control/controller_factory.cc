@@ -1,0 +1,17 @@
+#include <stdexcept>
+
+#include "control/controller.h"
+#include "control/open_loop_controller.h"
+#include "engine/world/world.h"
+
+namespace auvsim {
+
+std::unique_ptr<Controller> MakeController(const World& world) {
+  const ControllerSpec& spec = world.spec.controller;
+  if (spec.kind == "open_loop") {
+    return std::make_unique<OpenLoopController>(spec.schedule, world.NumInputs());
+  }
+  throw std::runtime_error("controller.kind '" + spec.kind + "' is not available in this build");
+}
+
+}  // namespace auvsim

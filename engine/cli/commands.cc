@@ -1,0 +1,78 @@
+#include "engine/cli/commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "engine/run/atomic_file.h"
+#include "engine/run/output_dir.h"
+#include "engine/run/run_files.h"
+#include "engine/run/runner.h"
+#include "engine/spec/load_world.h"
+#include "engine/world/world.h"
+
+namespace auvsim {
+namespace {
+
+void PrintSummary(const RunMetrics& m, const std::filesystem::path& out_dir) {
+  std::printf("%s: %s after %.2f s simulated in %.2f s wall (%.0fx real time)\n", m.world.c_str(),
+              m.stop_reason.c_str(), m.sim_time_s, m.wall_time_s, m.real_time_factor());
+  if (m.min_clearance_m) {
+    std::printf("  clearance: min %.3f m at t = %.2f s, %d collision(s)\n", *m.min_clearance_m,
+                m.min_clearance_at.t, m.collisions);
+  }
+  if (m.goal_reached) {
+    std::printf("  goal: %s, final distance %.3f m\n", *m.goal_reached ? "reached" : "not reached",
+                m.final_goal_distance_m.value_or(NAN));
+  }
+  if (m.tracking_error_mean_m) {
+    std::printf("  tracking error after %.1f s: mean %.3f m, max %.3f m\n",
+                m.tracking_window_start_s, *m.tracking_error_mean_m,
+                m.tracking_error_max_m.value_or(NAN));
+  }
+  if (!m.fault.empty())
+    std::printf("  FAULT at t = %.3f s: %s\n", *m.fault_time_s, m.fault.c_str());
+  for (const ExpectationResult& e : m.expectations) {
+    std::printf("  expect %-45s %-22s got %-12g %s\n", e.name.c_str(), e.expected.c_str(), e.actual,
+                e.ok ? "ok" : "FAILED");
+  }
+  std::printf("  outputs in %s\n", out_dir.string().c_str());
+}
+
+}  // namespace
+
+int RunCommand(const CommandLine& cl, const std::atomic<bool>& stop_requested) {
+  // Validate everything before touching the output folder: a bad world writes nothing.
+  const LoadedWorld loaded = LoadWorldFile(cl.positional[0], cl.overrides);
+  const World world = CompileWorld(loaded);
+  const std::filesystem::path out_dir =
+      cl.out ? std::filesystem::path(*cl.out) : std::filesystem::path("runs") / world.spec.name;
+  try {
+    PrepareOutputDirectory(out_dir);
+    WriteFileAtomically(out_dir / run_files::kResolvedWorld, WriteWorldYaml(world.spec));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  RunOptions options;
+  options.out_dir = out_dir;
+  options.progress = cl.quiet ? ProgressMode::kQuiet : ProgressMode::kAuto;
+  options.stop_requested = &stop_requested;
+  const RunResult result = RunSimulation(world, options);
+  if (!cl.quiet) PrintSummary(result.metrics, out_dir);
+  return result.exit_code;
+}
+
+int CheckCommand(const CommandLine& cl) {
+  const LoadedWorld loaded = LoadWorldFile(cl.positional[0], cl.overrides);
+  const World world = CompileWorld(loaded);
+  if (!cl.quiet) {
+    std::printf("%s: ok (%s, %zu obstacle(s), %.1f s, controller %s)\n", cl.positional[0].c_str(),
+                world.spec.name.c_str(), world.spec.obstacles.size(), world.spec.mission.duration,
+                world.spec.controller.kind.c_str());
+  }
+  return 0;
+}
+
+}  // namespace auvsim
