@@ -33,3 +33,8 @@ foreach(world IN LISTS world_files)
     COMMAND auvsim run ${world} --out ${PROJECT_BINARY_DIR}/world_runs/${id} --no-render --quiet)
   set_tests_properties(world/${id} PROPERTIES LABELS worlds TIMEOUT 900)
 endforeach()
+
+# The end-to-end tests drive the auvsim binary.
+if(TARGET run_tests)
+  add_dependencies(run_tests auvsim)
+endif()

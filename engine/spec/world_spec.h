@@ -360,6 +360,10 @@ struct MpcSpec {
   ObstacleSelectionSpec obstacle_selection;
   double safety_margin = 0.3;       // m, added to the hull inflation
   double slack_penalty = 1e3;       // exact L1 penalty on obstacle-constraint slack
+  // Discrete-time CBF decay: h(x_{k+1}) >= (1 - cbf_gamma) h(x_k); 1 = the paper's plain
+  // distance constraint (eq. 44), smaller values start avoiding earlier.
+  double cbf_gamma = 1.0;
+  int hull_balls = 3;               // balls covering the hull capsule in obstacle constraints
   IpoptSpec ipopt;
 
   template <class Archive>
@@ -376,6 +380,8 @@ struct MpcSpec {
     a->Visit("obstacle_selection", &obstacle_selection);
     a->Visit("safety_margin", &safety_margin, check::NonNegative{});
     a->Visit("slack_penalty", &slack_penalty, check::Positive{});
+    a->Visit("cbf_gamma", &cbf_gamma, check::InRange{1e-3, 1.0});
+    a->Visit("hull_balls", &hull_balls, check::InRange{1, 16});
     a->Visit("ipopt", &ipopt);
   }
 };

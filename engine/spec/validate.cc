@@ -1,0 +1,255 @@
+#include "engine/spec/validate.h"
+
+#include <cmath>
+#include <string>
+#include <variant>
+
+#include "engine/spec/key_suggestion.h"
+#include "engine/spec/scalar_parse.h"
+
+namespace auvsim {
+namespace {
+
+class Validator {
+ public:
+  Validator(const WorldSpec& spec, const SourceMap& locations)
+      : spec_(spec), locations_(locations) {}
+
+  void Run() {
+    CheckActuation();
+    CheckMission();
+    CheckObstacles();
+    CheckController();
+    CheckRender();
+    CheckExpectations();
+  }
+
+ private:
+  [[noreturn]] void Fail(const std::string& path, const std::string& message) const {
+    throw SpecError(locations_.Find(path), path, message);
+  }
+
+  static std::string Index(const std::string& path, Eigen::Index i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
+
+  static std::string Vector(const Vec3& v) {
+    // Appended piecewise: `"[" + std::string` trips a GCC 12 -Wrestrict false positive.
+    std::string out = "[";
+    out += FormatDouble(v.x()) + ", " + FormatDouble(v.y()) + ", " + FormatDouble(v.z()) + "]";
+    return out;
+  }
+
+  void CheckLimit(const std::string& path, const LimitSpec& limit) const {
+    if (limit.min > limit.max) {
+      Fail(path + ".min",
+           "expected min <= max (" + FormatDouble(limit.max) + "), got " + FormatDouble(limit.min));
+    }
+  }
+
+  // Element-wise lo <= hi for bound vectors of equal size.
+  void CheckBounds(const std::string& lo_path, const Eigen::VectorXd& lo,
+                   const std::string& hi_name, const Eigen::VectorXd& hi) const {
+    if (lo.size() != hi.size()) return;  // sizes are checked separately
+    for (Eigen::Index i = 0; i < lo.size(); ++i) {
+      if (lo[i] > hi[i]) {
+        Fail(Index(lo_path, i), "expected a value <= " + hi_name + "[" + std::to_string(i) + "] (" +
+                                    FormatDouble(hi[i]) + "), got " + FormatDouble(lo[i]));
+      }
+    }
+  }
+
+  void CheckActuation() const {
+    const ActuationSpec& a = spec_.vehicle.actuation;
+    CheckLimit("vehicle.actuation.thrust", a.thrust);
+    CheckLimit("vehicle.actuation.rudder", a.rudder);
+    CheckLimit("vehicle.actuation.stern", a.stern);
+    CheckBounds("vehicle.actuation.tau_min", a.tau_min, "tau_max", a.tau_max);
+  }
+
+  void CheckMission() const {
+    const MissionSpec& m = spec_.mission;
+    if (!(m.tracking_window_start < m.duration)) {
+      Fail("mission.tracking_window_start", "expected a time before mission.duration (" +
+                                                FormatDouble(m.duration) + " s), got " +
+                                                FormatDouble(m.tracking_window_start));
+    }
+    if (m.reference.kind == "waypoints" && m.reference.points.size() < 2) {
+      Fail("mission.reference.points",
+           "expected at least 2 points for a waypoints reference, got " +
+               std::to_string(m.reference.points.size()));
+    }
+  }
+
+  // The obstacle (at its initial pose) containing `p`, as "obstacles[i] (ellipsoid ...)", or "".
+  std::string ContainingObstacle(const Vec3& p) const {
+    for (size_t i = 0; i < spec_.obstacles.size(); ++i) {
+      const std::string name = "obstacles[" + std::to_string(i) + "]";
+      if (const auto* e = std::get_if<EllipsoidSpec>(&spec_.obstacles[i])) {
+        if (((p - e->center).array() / e->radii.array()).matrix().squaredNorm() <= 1.0) {
+          return name + " (ellipsoid at " + Vector(e->center) + ", radii " + Vector(e->radii) + ")";
+        }
+      } else if (const auto* c = std::get_if<CylinderSpec>(&spec_.obstacles[i])) {
+        const double dx = (p.x() - c->center.x()) / c->radii.x();
+        const double dy = (p.y() - c->center.y()) / c->radii.y();
+        if (dx * dx + dy * dy <= 1.0 && std::abs(p.z() - c->center.z()) <= c->height / 2) {
+          return name + " (cylinder at " + Vector(c->center) + ")";
+        }
+      }
+    }
+    return {};
+  }
+
+  void CheckObstacles() const {
+    for (size_t i = 0; i < spec_.obstacles.size(); ++i) {
+      if (const auto* mesh = std::get_if<MeshSpec>(&spec_.obstacles[i])) {
+        if (mesh->file.empty()) {
+          Fail("obstacles[" + std::to_string(i) + "].mesh.file",
+               "expected the path of a mesh file, got an empty path");
+        }
+      }
+    }
+    if (spec_.mission.goal) {
+      const Vec3& goal = spec_.mission.goal->position;
+      if (std::string inside = ContainingObstacle(goal); !inside.empty()) {
+        Fail("mission.goal.position",
+             "expected a goal outside every obstacle, got " + Vector(goal) + " inside " + inside);
+      }
+    }
+    const InitialStateSpec& s = spec_.vehicle.initial;
+    const Vec3 start(s.x, s.y, s.z);
+    if (std::string inside = ContainingObstacle(start); !inside.empty()) {
+      Fail("vehicle.initial", "expected a start position outside every obstacle, got " +
+                                  Vector(start) + " inside " + inside);
+    }
+  }
+
+  int InputCount() const { return spec_.vehicle.actuation.kind == "fully_actuated" ? 6 : 3; }
+
+  void CheckSize(const std::string& path, const Eigen::VectorXd& v, int n,
+                 const std::string& why) const {
+    if (v.size() != n) {
+      Fail(path, "expected a list of " + std::to_string(n) + " numbers (one per " + why +
+                     "), got a list of " + std::to_string(v.size()));
+    }
+  }
+
+  void CheckController() const {
+    const ControllerSpec& c = spec_.controller;
+    const double steps = c.period * spec_.physics.rate;
+    if (std::round(steps) < 1 || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+      Fail("controller.period", "expected a whole multiple of 1/physics.rate (" +
+                                    FormatDouble(1.0 / spec_.physics.rate) + " s), got " +
+                                    FormatDouble(c.period));
+    }
+    if (c.kind == "open_loop") CheckSchedule();
+    if (c.kind == "mpc" || c.kind == "gp_mpc") CheckMpc();
+  }
+
+  void CheckSchedule() const {
+    const std::vector<ScheduleStep>& schedule = spec_.controller.schedule;
+    const int inputs = InputCount();
+    const std::string why = "input of " + spec_.vehicle.actuation.kind + " actuation";
+    for (size_t i = 0; i < schedule.size(); ++i) {
+      const std::string step = "controller.schedule[" + std::to_string(i) + "]";
+      if (i > 0 && !(schedule[i].t > schedule[i - 1].t)) {
+        Fail(step + ".t", "expected a time after the previous step's (" +
+                              FormatDouble(schedule[i - 1].t) + " s), got " +
+                              FormatDouble(schedule[i].t));
+      }
+      CheckSize(step + ".inputs", schedule[i].inputs, inputs, why);
+    }
+  }
+
+  void CheckMpc() const {
+    const MpcSpec& mpc = spec_.controller.mpc;
+    const std::string& actuation = spec_.vehicle.actuation.kind;
+    const std::string needed = mpc.model == "tracking_6dof" ? "fully_actuated" : "underactuated";
+    if (actuation != needed) {
+      Fail("controller.mpc.model", "expected a model for " + actuation + " actuation, got '" +
+                                       mpc.model + "' (needs " + needed + ")");
+    }
+    const MpcModelDims dims = MpcDims(mpc.model);
+    const std::string states = "state of the " + mpc.model + " model";
+    const std::string inputs = "input of the " + mpc.model + " model";
+    const std::string p = "controller.mpc.";
+    CheckSize(p + "Q", mpc.Q, dims.states, states);
+    CheckSize(p + "R", mpc.R, dims.inputs, inputs);
+    CheckSize(p + "S", mpc.S, dims.inputs, inputs);
+    // Empty state bounds mean unconstrained; empty input bounds of the underactuated models
+    // mean the actuator limits. The tracking model's inputs (accelerations) need explicit ones.
+    const bool inputs_required = mpc.model == "tracking_6dof";
+    if (inputs_required || mpc.input_min.size() > 0) {
+      CheckSize(p + "input_min", mpc.input_min, dims.inputs, inputs);
+    }
+    if (inputs_required || mpc.input_max.size() > 0) {
+      CheckSize(p + "input_max", mpc.input_max, dims.inputs, inputs);
+    }
+    if (mpc.state_min.size() > 0) CheckSize(p + "state_min", mpc.state_min, dims.states, states);
+    if (mpc.state_max.size() > 0) CheckSize(p + "state_max", mpc.state_max, dims.states, states);
+    CheckBounds(p + "input_min", mpc.input_min, "input_max", mpc.input_max);
+    CheckBounds(p + "state_min", mpc.state_min, "state_max", mpc.state_max);
+  }
+
+  void CheckRender() const {
+    const RenderSpec& r = spec_.render;
+    if (r.width % 2 != 0) {
+      Fail("render.width",
+           "expected an even width (H.264 yuv420p), got " + std::to_string(r.width));
+    }
+    if (r.height % 2 != 0) {
+      Fail("render.height",
+           "expected an even height (H.264 yuv420p), got " + std::to_string(r.height));
+    }
+  }
+
+  // The columns trajectory.csv will have for this world (engine/run/run_files.h).
+  std::vector<std::string_view> RecordedColumns() const {
+    std::vector<std::string_view> columns{"t", "x", "y", "z", "phi", "theta", "psi",
+                                          "u", "v", "w", "p", "q",   "r"};
+    if (spec_.vehicle.actuation.kind == "fully_actuated") {
+      columns.insert(columns.end(), {"tau_x", "tau_y", "tau_z", "tau_k", "tau_m", "tau_n"});
+    } else {
+      columns.insert(columns.end(), {"thrust", "rudder", "stern"});
+    }
+    columns.push_back("clearance_m");
+    if (spec_.mission.reference.kind != "none") {
+      columns.insert(columns.end(), {"ref_x", "ref_y", "ref_z"});
+    }
+    return columns;
+  }
+
+  void CheckExpectations() const {
+    const std::vector<std::string_view> columns = RecordedColumns();
+    for (size_t i = 0; i < spec_.expect.states.size(); ++i) {
+      const StateExpectationSpec& e = spec_.expect.states[i];
+      const std::string path = "expect.states[" + std::to_string(i) + "]";
+      bool known = false;
+      for (std::string_view c : columns) known = known || c == e.variable;
+      if (!known) {
+        Fail(path + ".variable", "expected a trajectory column of this world (" +
+                                     JoinWords(columns) + "), got '" + e.variable + "'" +
+                                     DidYouMean(e.variable, columns));
+      }
+      if (e.from > e.to) {
+        Fail(path + ".from",
+             "expected from <= to (" + FormatDouble(e.to) + "), got " + FormatDouble(e.from));
+      }
+      if (e.min > e.max) {
+        Fail(path + ".min",
+             "expected min <= max (" + FormatDouble(e.max) + "), got " + FormatDouble(e.min));
+      }
+    }
+  }
+
+  const WorldSpec& spec_;
+  const SourceMap& locations_;
+};
+
+}  // namespace
+
+void ValidateWorld(const WorldSpec& spec, const SourceMap& locations) {
+  Validator(spec, locations).Run();
+}
+
+}  // namespace auvsim

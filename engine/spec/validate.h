@@ -1,0 +1,11 @@
+#pragma once
+// Semantic checks across fields, run after the strict read: each error is a SpecError at the
+// offending key's location (looked up in the SourceMap).
+
+#include "engine/spec/load_world.h"
+
+namespace auvsim {
+
+void ValidateWorld(const WorldSpec& spec, const SourceMap& locations);
+
+}  // namespace auvsim

@@ -1,0 +1,200 @@
+// The `auvsim` binary as a user meets it: exit codes, files written or not, determinism,
+// interruption and faults during a run.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace auvsim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kBinary = fs::path(AUVSIM_BINARY_DIR) / "auvsim";
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("auvsim_e2e_" + name + "_" +
+                                                    std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv;
+    std::string binary = kBinary.string();
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int Wait(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int RunAuvsim(const std::vector<std::string>& args, const fs::path& log) {
+  return Wait(Spawn(args, log));
+}
+
+fs::path WriteWorld(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path file = dir / (name + ".yaml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+// A short turn with a GM current and measurement noise, so the seed matters.
+const char* kTurn = R"(
+vehicle:
+  coefficients: {B: 299}
+  initial: {u: 1.5, z: 10}
+environment:
+  current: {velocity: [0.1, 0, 0], gauss_markov: {time_constant: 5, sigma: 0.05}}
+noise: {measurement_variance: 1.0e-5, seed: 3}
+mission: {duration: 20}
+controller:
+  kind: open_loop
+  schedule: [{t: 0, inputs: [3.86, 0.0698, 0]}]
+)";
+
+TEST(CliEndToEnd, SameWorldAndSeedGiveBitIdenticalTrajectories) {
+  const fs::path dir = TempDir("determinism");
+  const fs::path world = WriteWorld(dir, "turn", kTurn);
+  ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "a", "--no-render", "--quiet"}, dir / "a.log"), 0);
+  ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "b", "--no-render", "--quiet"}, dir / "b.log"), 0);
+  ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "c", "--no-render", "--quiet", "--seed", "4"},
+                dir / "c.log"),
+            0);
+  const std::string a = ReadAll(dir / "a" / "trajectory.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, ReadAll(dir / "b" / "trajectory.csv"));
+  EXPECT_NE(a, ReadAll(dir / "c" / "trajectory.csv"));
+  // The resolved world repeats the run exactly.
+  ASSERT_EQ(RunAuvsim({"run", dir / "a" / "world.resolved.yaml", "--out", dir / "d", "--no-render",
+                 "--quiet"},
+                dir / "d.log"),
+            0);
+  EXPECT_EQ(a, ReadAll(dir / "d" / "trajectory.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(CliEndToEnd, BadWorldExitsTwoAndWritesNothing) {
+  const fs::path dir = TempDir("bad");
+  const fs::path world = WriteWorld(dir, "bad", "mission: {duration: -5}\n");
+  const fs::path out = dir / "out";
+  EXPECT_EQ(RunAuvsim({"run", world, "--out", out, "--no-render"}, dir / "log"), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_THAT(ReadAll(dir / "log"), HasSubstr("bad.yaml:1:"));
+  EXPECT_THAT(ReadAll(dir / "log"), HasSubstr("mission.duration"));
+  EXPECT_EQ(RunAuvsim({"run", world, "--set", "mission.duration=5", "--out", out, "--no-render",
+                 "--quiet"},
+                dir / "log2"),
+            0);
+  EXPECT_EQ(RunAuvsim({"check", world}, dir / "log3"), 2);
+  EXPECT_EQ(RunAuvsim({"frobnicate"}, dir / "log4"), 2);
+  fs::remove_all(dir);
+}
+
+TEST(CliEndToEnd, FailedExpectationExitsOne) {
+  const fs::path dir = TempDir("expect");
+  const fs::path world = WriteWorld(dir, "turn", std::string(kTurn) + R"(
+expect:
+  states: [{variable: u, stat: mean, from: 10, min: 3.0}]
+)");
+  EXPECT_EQ(RunAuvsim({"run", world, "--out", dir / "o", "--no-render", "--quiet"}, dir / "log"), 1);
+  const auto metrics = nlohmann::json::parse(ReadAll(dir / "o" / "metrics.json"));
+  EXPECT_FALSE(metrics["expectations"].begin().value()["ok"].get<bool>());
+  EXPECT_THAT(ReadAll(dir / "o" / "run.log"), HasSubstr("expectation failed"));
+  fs::remove_all(dir);
+}
+
+TEST(CliEndToEnd, InterruptLeavesValidFilesMarkedIncomplete) {
+  const fs::path dir = TempDir("interrupt");
+  // Long enough that the signal lands mid-run (~1000x real time: minutes of sim per second).
+  const fs::path world = WriteWorld(dir, "long", std::string(kTurn) + "\nphysics: {rate: 2000}\n");
+  const fs::path out = dir / "o";
+  const pid_t pid = Spawn({"run", world, "--set", "mission.duration=100000", "--out", out,
+                           "--no-render", "--quiet"},
+                          dir / "log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!fs::exists(out / "world.resolved.yaml") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGINT);
+  EXPECT_EQ(Wait(pid), 130);
+  const auto metrics = nlohmann::json::parse(ReadAll(out / "metrics.json"));
+  EXPECT_FALSE(metrics["completed"].get<bool>());
+  EXPECT_EQ(metrics["stop_reason"], "interrupted");
+  const std::string csv = ReadAll(out / "trajectory.csv");
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n');  // whole rows only
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 2);
+  EXPECT_FALSE(fs::exists(out / "trajectory.csv.partial"));
+  fs::remove_all(dir);
+}
+
+TEST(CliEndToEnd, DivergingPlantIsAFaultWithTimeAndState) {
+  const fs::path dir = TempDir("fault");
+  // A positive axial drag coefficient feeds energy in: u blows up to infinity in finite time.
+  const fs::path world = WriteWorld(dir, "diverge", std::string(kTurn) + R"(
+physics: {rate: 200}
+)");
+  const fs::path out = dir / "o";
+  EXPECT_EQ(RunAuvsim({"run", world, "--set", "vehicle.coefficients.Xuu=1.0e6", "--out", out,
+                 "--no-render", "--quiet"},
+                dir / "log"),
+            3);
+  const auto metrics = nlohmann::json::parse(ReadAll(out / "metrics.json"));
+  EXPECT_FALSE(metrics["completed"].get<bool>());
+  EXPECT_EQ(metrics["stop_reason"], "fault");
+  EXPECT_THAT(metrics["fault"]["what"].get<std::string>(), HasSubstr("non-finite vehicle state"));
+  EXPECT_LT(metrics["fault"]["t"].get<double>(), 20.0);
+  EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
+  EXPECT_THAT(ReadAll(out / "run.log"), HasSubstr("fault"));
+  fs::remove_all(dir);
+}
+
+TEST(CliEndToEnd, UnwritableOutputIsAClearErrorBeforeSimulating) {
+  const fs::path dir = TempDir("unwritable");
+  const fs::path world = WriteWorld(dir, "turn", kTurn);
+  std::ofstream(dir / "file") << "x";
+  EXPECT_EQ(RunAuvsim({"run", world, "--out", dir / "file" / "sub", "--no-render"}, dir / "log"), 2);
+  EXPECT_THAT(ReadAll(dir / "log"), HasSubstr("cannot create output folder"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace auvsim
