@@ -10,6 +10,8 @@
 #include "engine/run/runner.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
+#include "render/plots.h"
+#include "render/render_run.h"
 
 namespace auvsim {
 namespace {
@@ -39,6 +41,43 @@ void PrintSummary(const RunMetrics& m, const std::filesystem::path& out_dir) {
   std::printf("  outputs in %s\n", out_dir.string().c_str());
 }
 
+RenderOptions RenderOptionsFrom(const CommandLine& cl) {
+  RenderOptions options;
+  options.width = cl.width;
+  options.height = cl.height;
+  options.fps = cl.fps;
+  options.camera = cl.camera;
+  options.frames = !cl.no_frames;
+  options.video = !cl.no_video;
+  options.plots = !cl.no_plots;
+  if (!cl.quiet) options.log = [](const std::string& line) { std::printf("render: %s\n", line.c_str()); };
+  return options;
+}
+
+// Renders a run directory; returns false (after saying why on stderr) when it could not.
+bool Render(const std::filesystem::path& run_dir, const World& world, const CommandLine& cl) {
+  try {
+    const RenderReport report = RenderRunDirectory(run_dir, world, RenderOptionsFrom(cl));
+    for (const std::string& warning : report.warnings) {
+      std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    }
+    if (!cl.quiet) {
+      std::printf("  rendered %d frame(s) %dx%d at %.0f fps in %.1f s%s, %zu plot file(s)\n",
+                  report.frames, report.width, report.height, report.fps, report.seconds_total,
+                  report.video.empty() ? "" : (", " + report.video.string()).c_str(),
+                  report.plots.size());
+    }
+    return true;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: rendering failed: %s\n", e.what());
+    return false;
+  }
+}
+
+World LoadRunWorld(const std::filesystem::path& run_dir) {
+  return CompileWorld(LoadWorldFile(run_dir / run_files::kResolvedWorld));
+}
+
 }  // namespace
 
 int RunCommand(const CommandLine& cl, const std::atomic<bool>& stop_requested) {
@@ -61,7 +100,26 @@ int RunCommand(const CommandLine& cl, const std::atomic<bool>& stop_requested) {
   options.stop_requested = &stop_requested;
   const RunResult result = RunSimulation(world, options);
   if (!cl.quiet) PrintSummary(result.metrics, out_dir);
+  // A run stopped by the user is not rendered: they asked for it to end.
+  if (!cl.no_render && world.spec.render.enabled && result.exit_code != kExitInterrupted) {
+    Render(out_dir, world, cl);
+  }
   return result.exit_code;
+}
+
+int RenderCommand(const CommandLine& cl) {
+  const std::filesystem::path run_dir = cl.positional[0];
+  const World world = LoadRunWorld(run_dir);
+  return Render(run_dir, world, cl) ? kExitOk : kExitInternalFailure;
+}
+
+int PlotCommand(const CommandLine& cl) {
+  std::vector<std::filesystem::path> run_dirs(cl.positional.begin(), cl.positional.end());
+  for (const auto& dir : run_dirs) LoadRunWorld(dir);  // bad run folders are input errors
+  const std::filesystem::path out = cl.out ? std::filesystem::path(*cl.out) : "plots";
+  const auto files = PlotRuns(run_dirs, out);
+  if (!cl.quiet) std::printf("wrote %zu plot file(s) into %s\n", files.size(), out.c_str());
+  return kExitOk;
 }
 
 int CheckCommand(const CommandLine& cl) {

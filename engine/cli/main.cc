@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
     }
     if (cl.command == "run") return RunCommand(cl, g_stop_requested);
     if (cl.command == "check") return CheckCommand(cl);
+    if (cl.command == "render") return RenderCommand(cl);
+    if (cl.command == "plot") return PlotCommand(cl);
     std::fprintf(stderr, "error: '%s' is not available in this build\n", cl.command.c_str());
     return kExitInternalFailure;
   } catch (const UsageError& e) {
