@@ -17,5 +17,5 @@ find "$root/worlds" -name '*.yaml' -exec cp {} "$corpus/" \;
 [ -d "$root/tests/fuzz/corpus" ] && cp "$root/tests/fuzz/corpus/"* "$corpus/" 2>/dev/null || true
 cd "$build_dir"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ./world_loader_fuzz -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  ./tests/fuzz/world_loader_fuzz -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 "$corpus"

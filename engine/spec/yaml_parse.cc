@@ -1,5 +1,7 @@
 #include "engine/spec/yaml_parse.h"
 
+#include <cstdio>
+
 #include <string>
 #include <vector>
 
@@ -117,9 +119,55 @@ class Converter {
   long node_count_ = 0;
 };
 
+// Length of the UTF-8 sequence starting at text[i], or 0 when it is not valid UTF-8.
+size_t Utf8SequenceLength(std::string_view text, size_t i) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  size_t length = 0;
+  if (lead < 0x80) return 1;
+  if (lead >= 0xC2 && lead <= 0xDF)
+    length = 2;
+  else if (lead >= 0xE0 && lead <= 0xEF)
+    length = 3;
+  else if (lead >= 0xF0 && lead <= 0xF4)
+    length = 4;
+  else
+    return 0;
+  if (i + length > text.size()) return 0;
+  for (size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  }
+  return length;
+}
+
+// World files are UTF-8 text. Control bytes and invalid UTF-8 are refused before yaml-cpp sees
+// them: yaml-cpp 0.7 can loop without end on some such inputs (found by the fuzzer).
+void RequireText(std::string_view text, const YamlOrigin& origin) {
+  int line = 1, column = 1;
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const size_t length = Utf8SequenceLength(text, i);
+    const bool control = c < 0x20 && c != '\n' && c != '\t' && c != '\r';
+    if (length == 0 || control || c == 0x7F) {
+      char got[32];
+      std::snprintf(got, sizeof(got), "byte 0x%02X", c);
+      throw SpecError({origin.file, line + origin.line_offset, column + origin.column_offset}, "",
+                      std::string("expected UTF-8 text, got ") + got);
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+}
+
 }  // namespace
 
 ConfigNode ParseYaml(std::string_view text, const YamlOrigin& origin) {
+  RequireText(text, origin);
   Converter converter(origin);
   const SourceLocation start{origin.file, 1 + origin.line_offset, 1 + origin.column_offset};
   std::vector<YAML::Node> documents;
