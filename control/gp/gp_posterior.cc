@@ -1,0 +1,169 @@
+#include "control/gp/gp_posterior.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "control/gp/gp_error.h"
+
+namespace auvsim {
+namespace {
+
+void CheckData(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+               const SeArdHyperparameters& hyper) {
+  std::ostringstream problem;
+  if (x.rows() == 0) {
+    problem << "no training data";
+  } else if (x.rows() != y.size()) {
+    problem << "training inputs have " << x.rows() << " rows but outputs have " << y.size();
+  } else if (!x.allFinite() || !y.allFinite()) {
+    problem << "training data has a non-finite value";
+  }
+  if (!problem.str().empty()) throw GpError(problem.str());
+  CheckHyperparameters(hyper, static_cast<int>(x.cols()));
+}
+
+}  // namespace
+
+GpPosterior::GpPosterior(const SeArdHyperparameters& hyper, const Eigen::MatrixXd& basis)
+    : hyper_(hyper),
+      signal_variance_(hyper.signal_std * hyper.signal_std),
+      inverse_lengthscales_(hyper.lengthscales.cwiseInverse()) {
+  scaled_basis_ = basis.array().rowwise() * inverse_lengthscales_.transpose().array();
+}
+
+GpPosterior GpPosterior::Exact(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                               const SeArdHyperparameters& hyper, const JitterOptions& jitter) {
+  CheckData(x, y, hyper);
+  GpPosterior posterior(hyper, x);
+  Eigen::MatrixXd k = SeArdKernelMatrix(x, x, hyper);
+  k.diagonal().array() += posterior.noise_variance();
+  CholeskyResult cholesky = RobustCholesky(k, jitter);
+  posterior.jitter_ = cholesky.jitter;
+  posterior.weights_ = cholesky.llt.solve(y);
+  posterior.first_factor_ = cholesky.llt.matrixL();
+  return posterior;
+}
+
+GpPosterior GpPosterior::Fitc(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                              const Eigen::MatrixXd& inducing, const SeArdHyperparameters& hyper,
+                              const JitterOptions& jitter) {
+  CheckData(x, y, hyper);
+  if (inducing.rows() == 0 || inducing.cols() != x.cols() || !inducing.allFinite()) {
+    std::ostringstream problem;
+    problem << "inducing inputs must be a finite non-empty "
+            << "Mx" << x.cols() << " matrix, got " << inducing.rows() << "x" << inducing.cols();
+    throw GpError(problem.str());
+  }
+  GpPosterior posterior(hyper, inducing);
+  CholeskyResult kuu = RobustCholesky(SeArdKernelMatrix(inducing, inducing, hyper), jitter);
+  posterior.first_factor_ = kuu.llt.matrixL();
+  const Eigen::MatrixXd& l_uu = posterior.first_factor_;
+  const Eigen::MatrixXd v =
+      l_uu.triangularView<Eigen::Lower>().solve(SeArdKernelMatrix(inducing, x, hyper));  // M x n
+  // FITC diagonal correction; >= sn^2 even when rounding makes Kff - Qff slightly negative.
+  const Eigen::ArrayXd diagonal =
+      (posterior.signal_variance_ - v.colwise().squaredNorm().transpose().array()).max(0.0) +
+      posterior.noise_variance();
+  const Eigen::MatrixXd v_scaled = v.array().rowwise() * diagonal.inverse().sqrt().transpose();
+  Eigen::MatrixXd a = v_scaled * v_scaled.transpose();
+  a.diagonal().array() += 1.0;
+  CholeskyResult a_cholesky = RobustCholesky(a, jitter);
+  posterior.second_factor_ = a_cholesky.llt.matrixL();
+  posterior.jitter_ = std::max(kuu.jitter, a_cholesky.jitter);
+  const Eigen::MatrixXd& l_a = posterior.second_factor_;
+  const Eigen::VectorXd beta =
+      l_a.triangularView<Eigen::Lower>().solve(v * (y.array() / diagonal).matrix());
+  posterior.weights_ = l_uu.transpose().triangularView<Eigen::Upper>().solve(
+      l_a.transpose().triangularView<Eigen::Upper>().solve(beta));
+  return posterior;
+}
+
+double GpPosterior::Mean(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  const Eigen::Index d = scaled_basis_.cols();
+  double mean = 0.0;
+  for (Eigen::Index i = 0; i < scaled_basis_.rows(); ++i) {
+    const double* z = scaled_basis_.row(i).data();
+    double squared = 0.0;
+    for (Eigen::Index j = 0; j < d; ++j) {
+      const double diff = x(j) * inverse_lengthscales_(j) - z[j];
+      squared += diff * diff;
+    }
+    mean += weights_(i) * std::exp(-0.5 * squared);
+  }
+  return signal_variance_ * mean;
+}
+
+double GpPosterior::MeanAndGradient(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                    Eigen::Ref<Eigen::VectorXd> gradient) const {
+  const Eigen::Index d = scaled_basis_.cols();
+  gradient.setZero();
+  double mean = 0.0;
+  for (Eigen::Index i = 0; i < scaled_basis_.rows(); ++i) {
+    const double* z = scaled_basis_.row(i).data();
+    double squared = 0.0;
+    for (Eigen::Index j = 0; j < d; ++j) {
+      const double diff = x(j) * inverse_lengthscales_(j) - z[j];
+      squared += diff * diff;
+    }
+    const double term = weights_(i) * std::exp(-0.5 * squared);
+    mean += term;
+    // d/dx_j exp(-1/2 |x/l - z/l|^2) = -(x_j/l_j - z_j/l_j) / l_j * exp(...)
+    for (Eigen::Index j = 0; j < d; ++j) {
+      gradient(j) -= term * (x(j) * inverse_lengthscales_(j) - z[j]);
+    }
+  }
+  gradient.array() *= signal_variance_ * inverse_lengthscales_.array();
+  return signal_variance_ * mean;
+}
+
+double GpPosterior::MeanGradientHessian(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                        Eigen::Ref<Eigen::VectorXd> gradient,
+                                        Eigen::Ref<Eigen::MatrixXd> hessian) const {
+  // k_i = sf^2 e_i, a_i = Lambda^-1 (x - z_i):  grad = -sum w_i k_i a_i,
+  // Hessian = sum w_i k_i (a_i a_i^T - Lambda^-1).
+  const Eigen::Index d = scaled_basis_.cols();
+  gradient.setZero();
+  hessian.setZero();
+  double mean = 0.0;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 64, 1> a(d);
+  for (Eigen::Index i = 0; i < scaled_basis_.rows(); ++i) {
+    const double* z = scaled_basis_.row(i).data();
+    double squared = 0.0;
+    for (Eigen::Index j = 0; j < d; ++j) {
+      const double diff = x(j) * inverse_lengthscales_(j) - z[j];
+      squared += diff * diff;
+      a(j) = diff * inverse_lengthscales_(j);
+    }
+    const double term = weights_(i) * std::exp(-0.5 * squared);
+    mean += term;
+    gradient -= term * a;
+    hessian.noalias() += term * a * a.transpose();
+  }
+  const double sum_terms = mean;
+  hessian.diagonal().array() -= sum_terms * inverse_lengthscales_.array().square();
+  gradient *= signal_variance_;
+  hessian *= signal_variance_;
+  return signal_variance_ * mean;
+}
+
+Eigen::VectorXd GpPosterior::KernelVector(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  const Eigen::RowVectorXd xs = x.cwiseProduct(inverse_lengthscales_).transpose();
+  Eigen::VectorXd k(scaled_basis_.rows());
+  for (Eigen::Index i = 0; i < scaled_basis_.rows(); ++i) {
+    k(i) = signal_variance_ * std::exp(-0.5 * (xs - scaled_basis_.row(i)).squaredNorm());
+  }
+  return k;
+}
+
+double GpPosterior::Variance(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  const Eigen::VectorXd projected =
+      first_factor_.triangularView<Eigen::Lower>().solve(KernelVector(x));
+  double variance = signal_variance_ - projected.squaredNorm();
+  if (second_factor_.size() > 0) {
+    variance += second_factor_.triangularView<Eigen::Lower>().solve(projected).squaredNorm();
+  }
+  return std::max(variance, 0.0);  // rounding can push a tiny variance below zero
+}
+
+}  // namespace auvsim

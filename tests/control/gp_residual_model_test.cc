@@ -1,0 +1,115 @@
+// The GP residual prediction model (eq. 54): nominal step plus GP mean on doubles, and exact
+// first and second derivatives through the jets the MPC's NLP uses.
+
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "control/gp/gp_residual_model.h"
+#include "control/gp/residual_training.h"
+#include "control/gp/seeded_uniform.h"
+#include "control/models/horizontal_model.h"
+#include "control/models/jet.h"
+#include "control/models/model_coefficients.h"
+
+namespace auvsim {
+namespace {
+
+constexpr int kNb = HorizontalModel::kNx + HorizontalModel::kNu;
+
+// A smooth synthetic residual on (u, v, r, thrust, rudder) with ~1 % noise, as measured data
+// has (noise-free targets drive sn to its floor and make finite differences of the mean noisy).
+std::shared_ptr<const GpModel> SyntheticResidual() {
+  std::mt19937 generator(3);
+  Eigen::MatrixXd z(150, 5), d(150, 3);
+  for (int i = 0; i < 150; ++i) {
+    z.row(i) << 0.5 + 1.5 * SeededUniform(&generator), 0.4 * SeededUniform(&generator) - 0.2,
+        0.4 * SeededUniform(&generator) - 0.2, 4.4 * SeededUniform(&generator),
+        SeededUniform(&generator) - 0.5;
+    d.row(i) << 0.01 * z(i, 0) * z(i, 0) - 0.002 * z(i, 3), 0.005 * std::sin(3.0 * z(i, 4)),
+        0.003 * z(i, 1) * z(i, 0);
+    d.row(i) += 1e-4 * (Eigen::RowVector3d() << SeededUniform(&generator) - 0.5,
+                        SeededUniform(&generator) - 0.5, SeededUniform(&generator) - 0.5)
+                           .finished();
+  }
+  GpTrainingOptions options;
+  options.inducing_points = 40;
+  options.fit.restarts = 1;
+  const ResidualLayout layout = ResidualLayoutFor("horizontal");
+  return std::make_shared<GpModel>(
+      TrainGpModel(z, d, layout.input_names, layout.output_names, options));
+}
+
+TEST(GpResidualModelTest, AddsGpMeanAndExactDerivatives) {
+  const HorizontalModel nominal(DensityScaled(Remus100Coefficients{}, 1030.0), 0.1);
+  const ResidualLayout layout = ResidualLayoutFor("horizontal");
+  const std::shared_ptr<const GpModel> gp = SyntheticResidual();
+  const GpResidualModel<HorizontalModel> model(nominal, gp, layout.gp_inputs,
+                                               layout.velocity_indices);
+  const Eigen::Matrix<double, kNb, 1> b =
+      (Eigen::Matrix<double, kNb, 1>() << 1.2, 0.05, -0.03, 3.0, -2.0, 0.4, 2.5, 0.1).finished();
+  double expected[6], actual[6];
+  nominal.Step(b.data(), b.data() + 6, expected);
+  model.Step(b.data(), b.data() + 6, actual);
+  Eigen::VectorXd mean;
+  gp->PredictMean((Eigen::VectorXd(5) << b[0], b[1], b[2], b[6], b[7]).finished(), &mean);
+  for (int i = 0; i < 6; ++i) {
+    const double added = i < 3 ? mean[i] : 0.0;
+    EXPECT_DOUBLE_EQ(actual[i], expected[i] + added) << "state " << i;
+  }
+
+  // Jets over all of [x; u] against central differences of the double step.
+  using J2 = Jet2<kNb>;
+  J2 xs[kNb], next[6];
+  for (int i = 0; i < kNb; ++i) xs[i] = J2::Variable(b[i], i);
+  model.Step(xs, xs + 6, next);
+  using J1 = Jet1<kNb>;
+  J1 xs1[kNb], next1[6];
+  for (int i = 0; i < kNb; ++i) xs1[i] = J1::Variable(b[i], i);
+  model.Step(xs1, xs1 + 6, next1);
+  auto step = [&](const Eigen::Matrix<double, kNb, 1>& v, int out) {
+    double n[6];
+    model.Step(v.data(), v.data() + 6, n);
+    return n[out];
+  };
+  const double h = 1e-4;
+  for (int out = 0; out < 3; ++out) {
+    EXPECT_DOUBLE_EQ(next[out].v, actual[out]);
+    for (int i = 0; i < kNb; ++i) {
+      Eigen::Matrix<double, kNb, 1> plus = b, minus = b;
+      plus[i] += h;
+      minus[i] -= h;
+      const double fd = (step(plus, out) - step(minus, out)) / (2.0 * h);
+      // O(h^2) truncation with O(1) third derivatives; rounding 1e-16 / h.
+      EXPECT_NEAR(next[out].g[i], fd, 1e-6) << "output " << out << " d/d" << i;
+      EXPECT_NEAR(next1[out].g[i], next[out].g[i], 1e-12);  // same chain rule, other order
+      for (int k = 0; k < kNb; ++k) {
+        const double h2 = 1e-3;
+        Eigen::Matrix<double, kNb, 1> pp = b, pm = b, mp = b, mm = b;
+        pp[i] += h2, pp[k] += h2;
+        pm[i] += h2, pm[k] -= h2;
+        mp[i] -= h2, mp[k] += h2;
+        mm[i] -= h2, mm[k] -= h2;
+        const double fd2 =
+            (step(pp, out) - step(pm, out) - step(mp, out) + step(mm, out)) / (4.0 * h2 * h2);
+        // Second differences: truncation O(h2^2) ~ 1e-6, rounding ~ 1e-15 / h2^2 ~ 1e-9.
+        EXPECT_NEAR(next[out].h(i, k), fd2, 1e-5) << "output " << out << " d2/d" << i << k;
+      }
+    }
+  }
+}
+
+TEST(GpResidualModelTest, RejectsMismatchedLayouts) {
+  const HorizontalModel nominal(DensityScaled(Remus100Coefficients{}, 1030.0), 0.1);
+  const std::shared_ptr<const GpModel> gp = SyntheticResidual();
+  using Model = GpResidualModel<HorizontalModel>;
+  EXPECT_THROW(Model(nominal, gp, {0, 1, 2, 6}, {0, 1, 2}), std::runtime_error);
+  // x (index 3) enters the horizontal model linearly: not allowed as a GP input.
+  EXPECT_THROW(Model(nominal, gp, {0, 1, 3, 6, 7}, {0, 1, 2}), std::runtime_error);
+  EXPECT_THROW(Model(nominal, nullptr, {0, 1, 2, 6, 7}, {0, 1, 2}), std::runtime_error);
+  EXPECT_THROW(ResidualLayoutFor("tracking_6dof"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace auvsim
