@@ -1,6 +1,7 @@
 #include <stdexcept>
 
 #include "control/controller.h"
+#include "control/mpc/mpc_controller.h"
 #include "control/open_loop_controller.h"
 #include "engine/world/world.h"
 
@@ -11,6 +12,7 @@ std::unique_ptr<Controller> MakeController(const World& world) {
   if (spec.kind == "open_loop") {
     return std::make_unique<OpenLoopController>(spec.schedule, world.NumInputs());
   }
+  if (spec.kind == "mpc") return MakeMpcController(world);
   throw std::runtime_error("controller.kind '" + spec.kind + "' is not available in this build");
 }
 
