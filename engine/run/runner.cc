@@ -13,6 +13,7 @@
 #include "engine/run/csv_writer.h"
 #include "engine/run/expectations.h"
 #include "engine/run/run_files.h"
+#include "engine/run/saturation_monitor.h"
 #include "engine/run/trajectory_recorder.h"
 #include "engine/world/obstacle_motion.h"
 
@@ -126,7 +127,8 @@ class Simulation {
         clearance_(world),
         trajectory_(TrajectoryColumns(world), options.out_dir / run_files::kTrajectory),
         outputs_(options.out_dir, spec_.controller.kind != "open_loop", motion_.any_motion()),
-        progress_(options.progress, spec_.mission.duration) {
+        progress_(options.progress, spec_.mission.duration),
+        saturation_(spec_.vehicle.actuation) {
     metrics_.world = spec_.name;
     metrics_.controller = spec_.controller.kind;
     metrics_.seed = spec_.noise.seed;
@@ -213,6 +215,7 @@ class Simulation {
     request.t = t;
     request.measured = noise_.Apply(state);
     request.applied = plant_.Actuators();
+    saturation_.Observe(t, spec_.controller.period, request.applied);
     request.obstacles = &motion_.states();
     const ControlResult result = controller_->Compute(request);
     for (const std::string& line : controller_->DrainLog()) log_.Line(t, line);
@@ -278,6 +281,9 @@ class Simulation {
   void Finish() {
     metrics_.completed = metrics_.stop_reason == "duration" || metrics_.stop_reason == "goal";
     clearance_.Report(&metrics_);
+    for (const std::string& warning : saturation_.Report(metrics_.sim_time_s, &metrics_)) {
+      log_.Line(metrics_.sim_time_s, warning);
+    }
     if (controller_) controller_->ReportMetrics(&metrics_.controller_metrics);
     metrics_.expectations = EvaluateExpectations(spec_.expect, metrics_, trajectory_);
     for (const ExpectationResult& e : metrics_.expectations) {
@@ -304,6 +310,7 @@ class Simulation {
   TrajectoryRecorder trajectory_;
   ControlOutputs outputs_;
   ProgressReporter progress_;
+  SaturationMonitor saturation_;
   std::unique_ptr<Controller> controller_;
   RunMetrics metrics_;
   RunLog log_;
