@@ -1,10 +1,14 @@
 #include "engine/spec/yaml_parse.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <cstdio>
+#include <optional>
+#include <sstream>
 
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "engine/spec/scalar_parse.h"
@@ -119,6 +123,37 @@ class Converter {
   long node_count_ = 0;
 };
 
+// Records where documents start and ignores everything else.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// Where a second document starts, if there is one. Parses at most two documents: yaml-cpp 0.7
+// reports endless empty documents for some inputs (a stray ',' at the top level, found by the
+// fuzzer), so YAML::LoadAll would never return.
+std::optional<YAML::Mark> SecondDocumentStart(std::string_view text) {
+  std::istringstream in{std::string(text)};
+  YAML::Parser parser(in);
+  DocumentStarts handler;
+  for (int i = 0; i < 2 && parser.HandleNextDocument(handler); ++i) {
+  }
+  if (handler.starts.size() < 2) return std::nullopt;
+  return handler.starts[1];
+}
+
 // Length of the UTF-8 sequence starting at text[i], or 0 when it is not valid UTF-8.
 size_t Utf8SequenceLength(std::string_view text, size_t i) {
   const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
@@ -170,22 +205,24 @@ ConfigNode ParseYaml(std::string_view text, const YamlOrigin& origin) {
   RequireText(text, origin);
   Converter converter(origin);
   const SourceLocation start{origin.file, 1 + origin.line_offset, 1 + origin.column_offset};
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
+  std::optional<YAML::Mark> second_document;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    document = YAML::Load(std::string(text));
+    second_document = SecondDocumentStart(text);
   } catch (const YAML::Exception& e) {
     throw SpecError(converter.Locate(e.mark), "", "expected valid YAML, got " + e.msg);
   }
-  if (documents.empty()) {
+  if (second_document) {
+    throw SpecError(converter.Locate(*second_document), "",
+                    "expected one YAML document, got 2 or more");
+  }
+  if (!document.IsDefined() || document.IsNull()) {
     ConfigNode empty;
     empty.location = start;
     return empty;
   }
-  if (documents.size() > 1) {
-    throw SpecError(converter.Locate(documents[1].Mark()), "",
-                    "expected one YAML document, got " + std::to_string(documents.size()));
-  }
-  return converter.Convert(documents[0], start, 0);
+  return converter.Convert(document, start, 0);
 }
 
 }  // namespace auvsim

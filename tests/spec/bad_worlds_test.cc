@@ -340,7 +340,7 @@ const std::vector<BadWorld>& Cases() {
        "expect.states[0].from",
        "from <= to (2)",
        "5"},
-      {"TwoDocuments", "name: a\n---\nname: b\n", {}, "bad.yaml:3:1", "", "one YAML document", "2"},
+      {"TwoDocuments", "name: a\n---\nname: b\n", {}, "bad.yaml:2:1", "", "one YAML document", "2"},
       {"OverrideWithoutEquals",
        "name: x\n",
        {"mission.duration"},
