@@ -57,6 +57,7 @@ auvsim_pkg(plplot plplot)
 add_subdirectory(engine)
 add_subdirectory(control)
 add_subdirectory(render)
+add_subdirectory(assets)
 
 
 if(AUVSIM_BUILD_TESTS)

@@ -38,3 +38,8 @@ endforeach()
 if(TARGET run_tests)
   add_dependencies(run_tests auvsim)
 endif()
+
+# The committed meshes are exactly what the deterministic generator makes.
+add_test(NAME assets/reproducible
+  COMMAND sh -c "rm -rf '${PROJECT_BINARY_DIR}/assets_check' && mkdir -p '${PROJECT_BINARY_DIR}/assets_check' && '$<TARGET_FILE:generate_assets>' '${PROJECT_BINARY_DIR}/assets_check' && for f in '${PROJECT_BINARY_DIR}'/assets_check/*.obj; do cmp \"$f\" '${PROJECT_SOURCE_DIR}/assets/'\"$(basename $f)\" || exit 1; done")
+set_tests_properties(assets/reproducible PROPERTIES LABELS assets)

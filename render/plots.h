@@ -1,0 +1,39 @@
+#pragma once
+// Figures of a run in the style of the paper (Liu et al. 2024), drawn with PLplot's cairo
+// devices as PNG and SVG:
+//   top_view     path in the x-y plane with obstacles (ellipses) and reference/goal (Fig. 7, 9)
+//   path_3d      3-D path with the reference (Fig. 3, 11)
+//   states       u, v, w, r, q, psi, theta, z vs time with the MPC's state bounds (Fig. 8, 10, 12)
+//   inputs       actuator inputs vs time with the actuation limits
+//   tracking_error  |p - p_ref| and per-axis errors vs time, when a reference exists (Fig. 4, 6)
+// Comparison plots overlay several runs (paths and states).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/spec/world_spec.h"
+#include "render/run_record.h"
+
+namespace auvsim {
+
+struct PlotRun {
+  std::string label;
+  const RunRecord* record = nullptr;
+  const WorldSpec* spec = nullptr;
+};
+
+// Writes into `out_dir` (created) and returns the files. Throws std::runtime_error on failure.
+std::vector<std::filesystem::path> WriteRunPlots(const RunRecord& record, const WorldSpec& spec,
+                                                 const std::filesystem::path& out_dir);
+// compare_top_view, compare_states and (when every run has a reference) compare_tracking_error.
+std::vector<std::filesystem::path> WriteComparisonPlots(const std::vector<PlotRun>& runs,
+                                                        const std::filesystem::path& out_dir);
+
+// `auvsim plot RUNDIR...`: reads each run directory (trajectory.csv and world.resolved.yaml),
+// labels it by its directory name (made unique), writes its plots into out_dir/<label>/ and,
+// for two or more runs, the comparison plots into out_dir.
+std::vector<std::filesystem::path> PlotRuns(const std::vector<std::filesystem::path>& run_dirs,
+                                            const std::filesystem::path& out_dir);
+
+}  // namespace auvsim

@@ -1,0 +1,229 @@
+#include "render/run_record.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "engine/run/run_files.h"
+#include "render/csv_table.h"
+
+namespace auvsim {
+namespace {
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+// Index i with t[i] <= time < t[i+1] and the blend factor, clamped to the recorded span.
+std::pair<int, double> Bracket(const std::vector<double>& t, double time) {
+  if (t.size() < 2 || time <= t.front()) return {0, 0.0};
+  if (time >= t.back()) return {static_cast<int>(t.size()) - 1, 0.0};
+  const int i = static_cast<int>(std::upper_bound(t.begin(), t.end(), time) - t.begin()) - 1;
+  const double span = t[i + 1] - t[i];
+  return {i, span > 0.0 ? (time - t[i]) / span : 0.0};
+}
+
+void CheckNonDecreasing(const CsvTable& table, const std::vector<double>& t) {
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i])) {
+      throw CsvError(table.name() + ":" + std::to_string(table.LineOf(i)) +
+                     ": column 't' must be finite");
+    }
+    if (i > 0 && t[i] < t[i - 1]) {
+      throw CsvError(table.name() + ":" + std::to_string(table.LineOf(i)) +
+                     ": column 't' decreases (" + std::to_string(t[i]) + " after " +
+                     std::to_string(t[i - 1]) + ")");
+    }
+  }
+}
+
+int IntegerAt(const CsvTable& table, const std::string& column, int row) {
+  const double value = table.Numbers(column)[row];
+  if (value != std::floor(value) || value < 0 || value > 1e9) {
+    throw CsvError(table.name() + ":" + std::to_string(table.LineOf(row)) + ": column '" + column +
+                   "' must be a non-negative integer, got " + std::to_string(value));
+  }
+  return static_cast<int>(value);
+}
+
+Vec3 Row3(const CsvTable& table, const char* x, const char* y, const char* z, int row) {
+  return Vec3(table.Numbers(x)[row], table.Numbers(y)[row], table.Numbers(z)[row]);
+}
+
+}  // namespace
+
+VehicleState TrajectoryRecord::StateAt(double time) const {
+  const auto [i, s] = Bracket(t, time);
+  if (s == 0.0) return states[i];
+  const VehicleState& a = states[i];
+  const VehicleState& b = states[i + 1];
+  VehicleState out;
+  out.position = a.position + s * (b.position - a.position);
+  out.nu = a.nu + s * (b.nu - a.nu);
+  for (int k = 0; k < 3; ++k) {
+    out.euler[k] = WrapAngle(a.euler[k] + s * WrapAngle(b.euler[k] - a.euler[k]));
+  }
+  return out;
+}
+
+Eigen::VectorXd TrajectoryRecord::InputsAt(double time) const {
+  const auto [i, s] = Bracket(t, time);
+  if (s == 0.0) return inputs[i];
+  return inputs[i] + s * (inputs[i + 1] - inputs[i]);
+}
+
+double TrajectoryRecord::ClearanceAt(double time) const {
+  const auto [i, s] = Bracket(t, time);
+  if (s == 0.0 || !std::isfinite(clearance[i]) || !std::isfinite(clearance[i + 1])) {
+    return clearance[i];
+  }
+  return clearance[i] + s * (clearance[i + 1] - clearance[i]);
+}
+
+std::vector<double> TrajectoryRecord::Series(const std::string& name) const {
+  static const char* kStateNames[] = {"x", "y", "z", "phi", "theta", "psi",
+                                      "u", "v", "w", "p",   "q",     "r"};
+  std::vector<double> out;
+  out.reserve(t.size());
+  for (int k = 0; k < 12; ++k) {
+    if (name != kStateNames[k]) continue;
+    for (const VehicleState& s : states) {
+      out.push_back(k < 3 ? s.position[k] : k < 6 ? s.euler[k - 3] : s.nu[k - 6]);
+    }
+    return out;
+  }
+  if (name == "t") return t;
+  if (name == "clearance_m") return clearance;
+  for (size_t k = 0; k < input_names.size(); ++k) {
+    if (name != input_names[k]) continue;
+    for (const Eigen::VectorXd& u : inputs) out.push_back(u[k]);
+    return out;
+  }
+  throw CsvError("trajectory: no series named '" + name + "'");
+}
+
+Vec3 ObstacleTrack::CenterAt(double time) const {
+  const auto [i, s] = Bracket(t, time);
+  if (s == 0.0) return centers[i];
+  return centers[i] + s * (centers[i + 1] - centers[i]);
+}
+
+const PlanStep* RunRecord::PlanAt(double time) const {
+  const auto it = std::upper_bound(plan.begin(), plan.end(), time,
+                                   [](double value, const PlanStep& s) { return value < s.t; });
+  return it == plan.begin() ? nullptr : &*std::prev(it);
+}
+
+const ConstraintStep* RunRecord::ConstraintsAt(double time) const {
+  const auto it =
+      std::upper_bound(constraints.begin(), constraints.end(), time,
+                       [](double value, const ConstraintStep& s) { return value < s.t; });
+  return it == constraints.begin() ? nullptr : &*std::prev(it);
+}
+
+Vec3 RunRecord::ObstacleCenterAt(int id, double time, const Vec3& fallback) const {
+  const auto it = obstacle_tracks.find(id);
+  return it == obstacle_tracks.end() ? fallback : it->second.CenterAt(time);
+}
+
+TrajectoryRecord ReadTrajectory(const std::filesystem::path& file) {
+  const CsvTable table = CsvTable::Read(file);
+  if (table.rows() == 0) throw CsvError(table.name() + ":2: no data rows");
+  TrajectoryRecord record;
+  record.t = table.Numbers("t");
+  CheckNonDecreasing(table, record.t);
+  if (table.Has("thrust")) {
+    record.input_names = {"thrust", "rudder", "stern"};
+  } else if (table.Has("tau_x")) {
+    record.input_names = {"tau_x", "tau_y", "tau_z", "tau_k", "tau_m", "tau_n"};
+  }
+  const bool has_reference = table.Has("ref_x");
+  for (int row = 0; row < table.rows(); ++row) {
+    VehicleState s;
+    s.position = Row3(table, "x", "y", "z", row);
+    s.euler = Row3(table, "phi", "theta", "psi", row);
+    s.nu << Row3(table, "u", "v", "w", row), Row3(table, "p", "q", "r", row);
+    record.states.push_back(s);
+    Eigen::VectorXd u(record.input_names.size());
+    for (size_t k = 0; k < record.input_names.size(); ++k) {
+      u[k] = table.Numbers(record.input_names[k])[row];
+    }
+    record.inputs.push_back(u);
+    record.clearance.push_back(table.Has("clearance_m") ? table.Numbers("clearance_m")[row]
+                                                        : std::numeric_limits<double>::infinity());
+    if (has_reference) record.reference.push_back(Row3(table, "ref_x", "ref_y", "ref_z", row));
+  }
+  return record;
+}
+
+std::vector<PlanStep> ReadPlan(const std::filesystem::path& file) {
+  const CsvTable table = CsvTable::Read(file);
+  const std::vector<double>& t = table.Numbers("t");
+  CheckNonDecreasing(table, t);
+  std::vector<PlanStep> plan;
+  std::vector<std::pair<int, Vec3>> stages;
+  for (int row = 0; row < table.rows(); ++row) {
+    stages.emplace_back(IntegerAt(table, "stage", row), Row3(table, "x", "y", "z", row));
+    if (row + 1 < table.rows() && t[row + 1] == t[row]) continue;
+    std::stable_sort(stages.begin(), stages.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    PlanStep step{t[row], {}};
+    for (const auto& [stage, point] : stages) step.points.push_back(point);
+    plan.push_back(std::move(step));
+    stages.clear();
+  }
+  return plan;
+}
+
+std::vector<ConstraintStep> ReadConstraints(const std::filesystem::path& file) {
+  const CsvTable table = CsvTable::Read(file, {"shape"});
+  const std::vector<double>& t = table.Numbers("t");
+  CheckNonDecreasing(table, t);
+  const std::vector<std::string>& shapes = table.Texts("shape");
+  std::vector<ConstraintStep> steps;
+  for (int row = 0; row < table.rows(); ++row) {
+    if (shapes[row] != "ellipsoid" && shapes[row] != "cylinder") {
+      throw CsvError(table.name() + ":" + std::to_string(table.LineOf(row)) +
+                     ": column 'shape' must be ellipsoid or cylinder, got '" + shapes[row] + "'");
+    }
+    if (steps.empty() || steps.back().t != t[row]) steps.push_back({t[row], {}});
+    steps.back().shells.push_back({IntegerAt(table, "obstacle", row), shapes[row],
+                                   Row3(table, "cx", "cy", "cz", row),
+                                   Row3(table, "ax", "ay", "az", row)});
+  }
+  return steps;
+}
+
+std::map<int, ObstacleTrack> ReadObstacleTracks(const std::filesystem::path& file) {
+  const CsvTable table = CsvTable::Read(file);
+  const std::vector<double>& t = table.Numbers("t");
+  CheckNonDecreasing(table, t);
+  std::map<int, ObstacleTrack> tracks;
+  for (int row = 0; row < table.rows(); ++row) {
+    ObstacleTrack& track = tracks[IntegerAt(table, "obstacle", row)];
+    track.t.push_back(t[row]);
+    track.centers.push_back(Row3(table, "cx", "cy", "cz", row));
+  }
+  return tracks;
+}
+
+RunRecord ReadRunRecord(const std::filesystem::path& run_directory) {
+  RunRecord record;
+  record.directory = run_directory;
+  const std::filesystem::path trajectory = run_directory / run_files::kTrajectory;
+  if (!std::filesystem::exists(trajectory)) {
+    throw CsvError(trajectory.string() + ": not found (is this a run directory?)");
+  }
+  record.trajectory = ReadTrajectory(trajectory);
+  if (const auto plan = run_directory / run_files::kPlan; std::filesystem::exists(plan)) {
+    record.plan = ReadPlan(plan);
+  }
+  if (const auto c = run_directory / run_files::kConstraints; std::filesystem::exists(c)) {
+    record.constraints = ReadConstraints(c);
+  }
+  if (const auto o = run_directory / run_files::kObstacles; std::filesystem::exists(o)) {
+    record.obstacle_tracks = ReadObstacleTracks(o);
+  }
+  return record;
+}
+
+}  // namespace auvsim

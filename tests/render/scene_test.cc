@@ -1,0 +1,110 @@
+#include "render/scene.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "render/camera.h"
+#include "tests/render/support/run_fixture.h"
+
+namespace auvsim {
+namespace {
+
+int Count(const Scene& scene, const std::shared_ptr<const TriangleMesh>& mesh, Material m) {
+  int n = 0;
+  for (const SceneMesh& item : scene.meshes) n += item.mesh == mesh && item.material == m;
+  return n;
+}
+
+class SceneTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::FreshTestDir();
+    testing::WriteTestRun(dir_, 4.0, 10.0);
+    record_ = ReadRunRecord(dir_);
+  }
+  std::filesystem::path dir_;
+  World world_ = testing::MakeTestWorld();
+  RunRecord record_;
+};
+
+TEST_F(SceneTest, HoldsVehicleObstaclesSeabedAndMissionMarkers) {
+  const SceneBuilder builder(world_, record_);
+  const Scene scene = builder.Build(2.0);
+  const PrimitiveMeshes& p = builder.primitives();
+  EXPECT_EQ(Count(scene, p.hull, Material::kLit), 1);
+  EXPECT_EQ(Count(scene, p.fin, Material::kLit), 4);
+  EXPECT_EQ(Count(scene, p.quad, Material::kSeabed), 1);
+  EXPECT_EQ(Count(scene, p.cylinder, Material::kLit), 1);
+  EXPECT_EQ(Count(scene, p.cylinder, Material::kShell), 1);  // constraint shell
+  EXPECT_EQ(Count(scene, p.sphere, Material::kShell), 2);    // constraint + goal tolerance
+  // The cylinder stands where obstacles.csv puts it at t = 2 s, with height along z.
+  for (const SceneMesh& item : scene.meshes) {
+    if (item.mesh != p.cylinder || item.material != Material::kLit) continue;
+    EXPECT_NEAR(item.pose.translation().y(), -3 + 0.2 * 2.0, 1e-9);
+    EXPECT_NEAR((item.pose.linear() * Vec3::UnitZ()).z(), 8.0, 1e-12);
+  }
+  // Trail (up to now), plan (5 stages) and the reference path.
+  ASSERT_EQ(scene.lines.size(), 3u);
+  EXPECT_EQ(scene.lines[0].points.size(), 21u);
+  EXPECT_NEAR(scene.lines[0].points.back().x(), 3.0, 1e-9);
+  EXPECT_EQ(scene.lines[1].points.size(), 5u);
+  ASSERT_EQ(scene.overlay.size(), 4u);
+  EXPECT_THAT(scene.overlay[0].text, ::testing::HasSubstr("2.00 s"));
+  EXPECT_THAT(scene.overlay[3].text, ::testing::HasSubstr("9.60 m"));
+}
+
+TEST_F(SceneTest, FinsFollowTheRecordedRudder) {
+  const SceneBuilder builder(world_, record_);
+  const auto fin_poses = [&](double t) {
+    // Fin poses relative to the hull, so the heading change does not count.
+    const Scene scene = builder.Build(t);
+    Eigen::Affine3d body = Eigen::Affine3d::Identity();
+    for (const SceneMesh& item : scene.meshes) {
+      if (item.mesh == builder.primitives().hull) body = item.pose;
+    }
+    std::vector<Eigen::Affine3d> poses;
+    for (const SceneMesh& item : scene.meshes) {
+      if (item.mesh == builder.primitives().fin) poses.push_back(body.inverse() * item.pose);
+    }
+    return poses;
+  };
+  // rudder = 0.2 sin(0.5 t): zero at t = 0, positive at t = 3.
+  const auto at_zero = fin_poses(0.0), at_three = fin_poses(3.0);
+  ASSERT_EQ(at_zero.size(), 4u);
+  EXPECT_GT((at_zero[0].linear() - at_three[0].linear()).norm(), 0.1);   // upper rudder turned
+  EXPECT_LT((at_zero[2].linear() - at_three[2].linear()).norm(), 1e-9);  // stern = 0 throughout
+}
+
+TEST_F(SceneTest, NoSeabedWhenInfiniteAndOptionalLayers) {
+  world_.spec.environment.seabed_depth = kInf;
+  SceneOptions options;
+  options.overlay = false;
+  options.plan = false;
+  options.constraint_shells = false;
+  const SceneBuilder builder(world_, record_, options);
+  const Scene scene = builder.Build(1.0);
+  EXPECT_EQ(Count(scene, builder.primitives().quad, Material::kSeabed), 0);
+  EXPECT_EQ(Count(scene, builder.primitives().cylinder, Material::kShell), 0);
+  EXPECT_TRUE(scene.overlay.empty());
+  EXPECT_EQ(scene.lines.size(), 2u);  // trail + reference
+}
+
+TEST_F(SceneTest, CamerasLookAtTheVehicleOrFitTheRun) {
+  const SceneBuilder builder(world_, record_);
+  const Scene scene = builder.Build(2.0);
+  const CameraView chase = MakeCameraView({"chase"}, scene, 1.5);
+  EXPECT_LT(chase.eye.x(), scene.vehicle.position.x());  // behind (heading ~ +x)
+  EXPECT_LT(chase.eye.z(), scene.vehicle.position.z());  // above (NED)
+  const CameraView top = MakeCameraView({"top"}, scene, 1.5);
+  EXPECT_TRUE(top.orthographic);
+  // The fitted half height covers the run's north extent (goal at x = 30 + 1.5, origin at 0).
+  EXPECT_GE(top.ortho_half_height, 0.5 * 31.5);
+  const CameraView fixed = MakeCameraView({"fixed", Vec3(1, 2, 3), Vec3(4, 5, 6)}, scene, 1.5);
+  EXPECT_EQ(fixed.eye, Vec3(1, 2, 3));
+  EXPECT_THAT([&] { MakeCameraView({"drone"}, scene, 1.5); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("unknown camera 'drone'")));
+}
+
+}  // namespace
+}  // namespace auvsim
