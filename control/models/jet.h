@@ -1,0 +1,236 @@
+#pragma once
+// Forward-mode differentiation scalars for the prediction models and obstacle constraints:
+// Jet1<N> carries the gradient, Jet2<N> the gradient and the (symmetric) Hessian with respect to
+// N seeded variables. Fixed sizes, no allocation: the NLP evaluates them per stage per iteration.
+// Only the operations the models use are provided.
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace auvsim {
+
+template <int N>
+struct Jet1 {
+  double v = 0.0;
+  Eigen::Matrix<double, N, 1> g = Eigen::Matrix<double, N, 1>::Zero();
+
+  Jet1() = default;
+  Jet1(double value) : v(value) {}  // NOLINT: constants mix freely with jets
+  static Jet1 Variable(double value, int index) {
+    Jet1 j(value);
+    j.g[index] = 1.0;
+    return j;
+  }
+};
+
+template <int N>
+struct Jet2 {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  double v = 0.0;
+  Vec g = Vec::Zero();
+  Mat h = Mat::Zero();
+
+  Jet2() = default;
+  Jet2(double value) : v(value) {}  // NOLINT: constants mix freely with jets
+  static Jet2 Variable(double value, int index) {
+    Jet2 j(value);
+    j.g[index] = 1.0;
+    return j;
+  }
+};
+
+inline double ValueOf(double x) { return x; }
+template <int N>
+double ValueOf(const Jet1<N>& x) {
+  return x.v;
+}
+template <int N>
+double ValueOf(const Jet2<N>& x) {
+  return x.v;
+}
+
+// ---- Jet1 arithmetic
+template <int N>
+Jet1<N> operator+(const Jet1<N>& a, const Jet1<N>& b) {
+  Jet1<N> r;
+  r.v = a.v + b.v;
+  r.g = a.g + b.g;
+  return r;
+}
+template <int N>
+Jet1<N> operator-(const Jet1<N>& a, const Jet1<N>& b) {
+  Jet1<N> r;
+  r.v = a.v - b.v;
+  r.g = a.g - b.g;
+  return r;
+}
+template <int N>
+Jet1<N> operator-(const Jet1<N>& a) {
+  Jet1<N> r;
+  r.v = -a.v;
+  r.g = -a.g;
+  return r;
+}
+template <int N>
+Jet1<N> operator*(const Jet1<N>& a, const Jet1<N>& b) {
+  Jet1<N> r;
+  r.v = a.v * b.v;
+  r.g = a.g * b.v + b.g * a.v;
+  return r;
+}
+template <int N>
+Jet1<N> operator/(const Jet1<N>& a, const Jet1<N>& b) {
+  Jet1<N> r;
+  r.v = a.v / b.v;
+  r.g = (a.g - b.g * r.v) / b.v;
+  return r;
+}
+template <int N>
+Jet1<N> operator+(const Jet1<N>& a, double b) {
+  Jet1<N> r = a;
+  r.v += b;
+  return r;
+}
+template <int N>
+Jet1<N> operator+(double b, const Jet1<N>& a) {
+  return a + b;
+}
+template <int N>
+Jet1<N> operator-(const Jet1<N>& a, double b) {
+  return a + (-b);
+}
+template <int N>
+Jet1<N> operator-(double b, const Jet1<N>& a) {
+  return -a + b;
+}
+template <int N>
+Jet1<N> operator*(const Jet1<N>& a, double b) {
+  Jet1<N> r;
+  r.v = a.v * b;
+  r.g = a.g * b;
+  return r;
+}
+template <int N>
+Jet1<N> operator*(double b, const Jet1<N>& a) {
+  return a * b;
+}
+template <int N>
+Jet1<N> operator/(const Jet1<N>& a, double b) {
+  return a * (1.0 / b);
+}
+template <int N>
+Jet1<N> sin(const Jet1<N>& a) {
+  Jet1<N> r;
+  r.v = std::sin(a.v);
+  r.g = a.g * std::cos(a.v);
+  return r;
+}
+template <int N>
+Jet1<N> cos(const Jet1<N>& a) {
+  Jet1<N> r;
+  r.v = std::cos(a.v);
+  r.g = a.g * -std::sin(a.v);
+  return r;
+}
+
+// ---- Jet2 arithmetic
+template <int N>
+Jet2<N> operator+(const Jet2<N>& a, const Jet2<N>& b) {
+  Jet2<N> r;
+  r.v = a.v + b.v;
+  r.g = a.g + b.g;
+  r.h = a.h + b.h;
+  return r;
+}
+template <int N>
+Jet2<N> operator-(const Jet2<N>& a, const Jet2<N>& b) {
+  Jet2<N> r;
+  r.v = a.v - b.v;
+  r.g = a.g - b.g;
+  r.h = a.h - b.h;
+  return r;
+}
+template <int N>
+Jet2<N> operator-(const Jet2<N>& a) {
+  Jet2<N> r;
+  r.v = -a.v;
+  r.g = -a.g;
+  r.h = -a.h;
+  return r;
+}
+template <int N>
+Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
+  Jet2<N> r;
+  r.v = a.v * b.v;
+  r.g = a.g * b.v + b.g * a.v;
+  r.h = a.h * b.v + b.h * a.v + a.g * b.g.transpose() + b.g * a.g.transpose();
+  return r;
+}
+// Unary function with value f, first derivative d1, second derivative d2 at a.v.
+template <int N>
+Jet2<N> Chain(const Jet2<N>& a, double f, double d1, double d2) {
+  Jet2<N> r;
+  r.v = f;
+  r.g = a.g * d1;
+  r.h = a.h * d1 + (a.g * a.g.transpose()) * d2;
+  return r;
+}
+template <int N>
+Jet2<N> operator/(const Jet2<N>& a, const Jet2<N>& b) {
+  const double inv = 1.0 / b.v;
+  return a * Chain(b, inv, -inv * inv, 2.0 * inv * inv * inv);
+}
+template <int N>
+Jet2<N> operator+(const Jet2<N>& a, double b) {
+  Jet2<N> r = a;
+  r.v += b;
+  return r;
+}
+template <int N>
+Jet2<N> operator+(double b, const Jet2<N>& a) {
+  return a + b;
+}
+template <int N>
+Jet2<N> operator-(const Jet2<N>& a, double b) {
+  return a + (-b);
+}
+template <int N>
+Jet2<N> operator-(double b, const Jet2<N>& a) {
+  return -a + b;
+}
+template <int N>
+Jet2<N> operator*(const Jet2<N>& a, double b) {
+  Jet2<N> r;
+  r.v = a.v * b;
+  r.g = a.g * b;
+  r.h = a.h * b;
+  return r;
+}
+template <int N>
+Jet2<N> operator*(double b, const Jet2<N>& a) {
+  return a * b;
+}
+template <int N>
+Jet2<N> operator/(const Jet2<N>& a, double b) {
+  return a * (1.0 / b);
+}
+template <int N>
+Jet2<N> sin(const Jet2<N>& a) {
+  const double s = std::sin(a.v);
+  return Chain(a, s, std::cos(a.v), -s);
+}
+template <int N>
+Jet2<N> cos(const Jet2<N>& a) {
+  const double c = std::cos(a.v);
+  return Chain(a, c, -std::sin(a.v), -c);
+}
+
+// x|x|: smooth enough for Newton (C1, piecewise-constant second derivative).
+template <class T>
+T SignedSquare(const T& x) {
+  return ValueOf(x) >= 0.0 ? x * x : -(x * x);
+}
+
+}  // namespace auvsim

@@ -1,0 +1,24 @@
+#pragma once
+// The MPC controller (controller.kind "mpc"): one Ipopt problem over the prediction model named
+// by controller.mpc.model, obstacle selection and sound hull inflation, warm starts, fallbacks.
+//  tracking_6dof: inputs are body accelerations u'; the plant gets the generalized force from
+//                 dynamic inversion tau = M u' - F(nu, eta) with the nominal model (eq. 37),
+//                 clamped to actuation.tau_min/max (needs a fully actuated vehicle).
+//  horizontal:    inputs [T_prop, delta_r]; the stern planes hold the depth (DepthAutopilot).
+//  3d:            inputs [T_prop, delta_r, delta_s].
+// A failed solve applies the previous plan shifted by the steps since it was computed (or, with
+// no plan, the previous input / zero acceleration), is counted and logged.
+
+#include <memory>
+
+#include "control/controller.h"
+
+namespace auvsim {
+
+struct World;
+
+// Throws std::runtime_error when the world cannot be controlled this way (wrong actuation kind,
+// wrongly sized weights or bounds).
+std::unique_ptr<Controller> MakeMpcController(const World& world);
+
+}  // namespace auvsim

@@ -1,0 +1,539 @@
+#pragma once
+// MpcNlp<Model>: the TNLP of mpc_nlp.h for one prediction model. Model provides kNx, kNu,
+// kActive (indices of [x; u] entering the step nonlinearly), kPose (x, y, z, theta, psi indices,
+// -1 when not a state) and a templated Step(x, u, x_next).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "control/models/jet.h"
+#include "control/mpc/mpc_nlp.h"
+
+namespace auvsim {
+
+// Normalized ellipse/ellipsoid value for a hull ball centred `offset` along body x.
+template <class S>
+S ObstacleValue(const S pose[5], double offset, const StageObstacle& o) {
+  using std::cos;
+  using std::sin;
+  const S ct = cos(pose[3]), st = sin(pose[3]);
+  const S cp = cos(pose[4]), sp = sin(pose[4]);
+  const S dx = (pose[0] + offset * cp * ct - o.center.x()) / o.radii.x();
+  const S dy = (pose[1] + offset * sp * ct - o.center.y()) / o.radii.y();
+  S h = dx * dx + dy * dy - 1.0;
+  if (!o.planar) {
+    const S dz = (pose[2] - offset * st - o.center.z()) / o.radii.z();
+    h = h + dz * dz;
+  }
+  return h;
+}
+
+template <class Model>
+class MpcNlp final : public MpcNlpBase {
+ public:
+  static constexpr int kNx = Model::kNx;
+  static constexpr int kNu = Model::kNu;
+  static constexpr int kNb = kNx + kNu;
+  static constexpr int kNa = static_cast<int>(Model::kActive.size());
+  using Index = Ipopt::Index;
+  using Number = Ipopt::Number;
+
+  MpcNlp(const Model& model, const MpcConfig& config) : model_(model), config_(config) {
+    p_ = config.horizon;
+    balls_ = static_cast<int>(config.ball_offsets.size());
+    rows_per_stage_ = config.obstacle_slots * balls_;
+    n_ = p_ * kNb + kNx + p_ * rows_per_stage_;
+    m_ = p_ * kNx + p_ * rows_per_stage_;
+    for (int q = 0; q < 5; ++q) {
+      if (Model::kPose[q] >= 0) pose_vars_.push_back(q);
+    }
+    z_.assign(n_, 0.0);
+    zl_.assign(n_, 0.0);
+    zu_.assign(n_, 0.0);
+    lambda_.assign(m_, 0.0);
+  }
+
+  int StateSize() const override { return kNx; }
+  int InputSize() const override { return kNu; }
+
+  void SetParameters(const MpcParameters& parameters) override { par_ = parameters; }
+
+  bool HasSolution() const override { return has_solution_; }
+  bool LastSolveSucceeded() const override { return last_ok_; }
+  bool LastSolveInexact() const override { return last_inexact_; }
+  Ipopt::SolverReturn LastStatus() const override { return last_status_; }
+  void ForgetSolution() override { has_solution_ = false; }
+
+  Eigen::VectorXd SolutionInput(int k) const override {
+    k = std::clamp(k, 0, p_ - 1);
+    return Eigen::Map<const Eigen::VectorXd>(&sol_[U(k)], kNu);
+  }
+  Eigen::VectorXd SolutionState(int k) const override {
+    k = std::clamp(k, 0, p_);
+    return Eigen::Map<const Eigen::VectorXd>(&sol_[X(k)], kNx);
+  }
+  double MaxSlack() const override {
+    double s = 0.0;
+    for (int i = p_ * kNb + kNx; i < n_; ++i) s = std::max(s, sol_[i]);
+    return s;
+  }
+
+  bool PrepareStart(int steps) override {
+    if (has_solution_ && steps >= 1) {
+      ShiftFromSolution(steps);
+      SetInitialState();
+      ResimulateStates();
+      return true;
+    }
+    Rollout();
+    return false;
+  }
+
+  // ------------------------------------------------------------------ TNLP
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = n_;
+    m = m_;
+    nnz_jac_g =
+        p_ * kNx * (kNb + 1) + p_ * rows_per_stage_ * (2 * static_cast<int>(pose_vars_.size()) + 1);
+    nnz_h_lag =
+        p_ * kNb * (kNb + 1) / 2 + kNx * (kNx + 1) / 2 + (p_ - 1) * kNu + p_ * rows_per_stage_;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    const double big = 2e19;
+    auto finite = [big](double v) { return std::isfinite(v) ? v : (v > 0 ? big : -big); };
+    for (int k = 0; k <= p_; ++k) {
+      for (int i = 0; i < kNx; ++i) {
+        if (k == 0) {
+          x_l[X(k) + i] = x_u[X(k) + i] = par_.x0[i];
+        } else {
+          // A measured state already outside a bound keeps that level allowed: with x_0
+          // pinned, the nominal bound could make the NLP structurally infeasible.
+          x_l[X(k) + i] = finite(std::min(config_.state_min[i], par_.x0[i]));
+          x_u[X(k) + i] = finite(std::max(config_.state_max[i], par_.x0[i]));
+        }
+      }
+      if (k == p_) break;
+      for (int i = 0; i < kNu; ++i) {
+        x_l[U(k) + i] = config_.input_min[i];
+        x_u[U(k) + i] = config_.input_max[i];
+      }
+    }
+    for (int i = p_ * kNb + kNx; i < n_; ++i) {
+      x_l[i] = 0.0;
+      x_u[i] = big;
+    }
+    for (int r = 0; r < p_ * kNx; ++r) g_l[r] = g_u[r] = 0.0;
+    for (int r = p_ * kNx; r < m_; ++r) {
+      g_l[r] = 0.0;
+      g_u[r] = big;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
+                          Index, bool init_lambda, Number* lambda) override {
+    if (init_x) std::copy(z_.begin(), z_.end(), x);
+    if (init_z) {
+      std::copy(zl_.begin(), zl_.end(), z_L);
+      std::copy(zu_.begin(), zu_.end(), z_U);
+    }
+    if (init_lambda) std::copy(lambda_.begin(), lambda_.end(), lambda);
+    return true;
+  }
+
+  bool eval_f(Index, const Number* z, bool, Number& obj) override {
+    double f = 0.0;
+    for (int k = 0; k < p_; ++k) {
+      const double* x = z + X(k + 1);
+      for (int i = 0; i < kNx; ++i) {
+        const double e = x[i] - par_.x_ref[k + 1][i];
+        f += config_.Q[i] * e * e;
+      }
+      const double* u = z + U(k);
+      for (int i = 0; i < kNu; ++i) {
+        const double du = u[i] - PreviousInput(z, k, i);
+        f += config_.R[i] * u[i] * u[i] + config_.S[i] * du * du;
+      }
+    }
+    for (int i = p_ * kNb + kNx; i < n_; ++i) f += config_.slack_penalty * (z[i] + z[i] * z[i]);
+    obj = f;
+    return true;
+  }
+
+  bool eval_grad_f(Index, const Number* z, bool, Number* grad) override {
+    std::fill(grad, grad + n_, 0.0);
+    for (int k = 0; k < p_; ++k) {
+      const double* x = z + X(k + 1);
+      for (int i = 0; i < kNx; ++i) {
+        grad[X(k + 1) + i] = 2.0 * config_.Q[i] * (x[i] - par_.x_ref[k + 1][i]);
+      }
+      const double* u = z + U(k);
+      for (int i = 0; i < kNu; ++i) {
+        const double du = u[i] - PreviousInput(z, k, i);
+        grad[U(k) + i] += 2.0 * config_.R[i] * u[i] + 2.0 * config_.S[i] * du;
+        if (k > 0) grad[U(k - 1) + i] -= 2.0 * config_.S[i] * du;
+      }
+    }
+    for (int i = p_ * kNb + kNx; i < n_; ++i) {
+      grad[i] = config_.slack_penalty * (1.0 + 2.0 * z[i]);
+    }
+    return true;
+  }
+
+  bool eval_g(Index, const Number* z, bool, Index, Number* g) override {
+    for (int k = 0; k < p_; ++k) {
+      double xn[kNx];
+      model_.Step(z + X(k), z + U(k), xn);
+      for (int i = 0; i < kNx; ++i) g[k * kNx + i] = z[X(k + 1) + i] - xn[i];
+    }
+    for (int k = 1; k <= p_; ++k) {
+      for (int j = 0; j < config_.obstacle_slots; ++j) {
+        for (int b = 0; b < balls_; ++b) {
+          double value = z[Slack(k, j, b)];
+          if (Enabled(j)) {
+            value +=
+                H(z + X(k), k, j, b) - (1.0 - config_.cbf_gamma) * H(z + X(k - 1), k - 1, j, b);
+          }
+          g[ObsRow(k, j, b)] = value;
+        }
+      }
+    }
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* z, bool, Index, Index, Index* iRow, Index* jCol,
+                  Number* values) override {
+    int e = 0;
+    const double decay = 1.0 - config_.cbf_gamma;
+    for (int k = 0; k < p_; ++k) {
+      Eigen::Matrix<double, kNx, kNb> J;
+      if (values) J = StepJacobian(z + X(k), z + U(k));
+      for (int i = 0; i < kNx; ++i) {
+        const int row = k * kNx + i;
+        for (int c = 0; c < kNb; ++c) {
+          if (values) {
+            values[e++] = -J(i, c);
+          } else {
+            iRow[e] = row;
+            jCol[e++] = X(k) + c;
+          }
+        }
+        if (values) {
+          values[e++] = 1.0;
+        } else {
+          iRow[e] = row;
+          jCol[e++] = X(k + 1) + i;
+        }
+      }
+    }
+    for (int k = 1; k <= p_; ++k) {
+      for (int j = 0; j < config_.obstacle_slots; ++j) {
+        for (int b = 0; b < balls_; ++b) {
+          const int row = ObsRow(k, j, b);
+          Jet2<5> hk, hprev;
+          if (values && Enabled(j)) {
+            hk = HJet(z + X(k), k, j, b);
+            hprev = HJet(z + X(k - 1), k - 1, j, b);
+          }
+          for (int q : pose_vars_) {
+            if (values) {
+              values[e++] = Enabled(j) ? hk.g[q] : 0.0;
+            } else {
+              iRow[e] = row;
+              jCol[e++] = X(k) + Model::kPose[q];
+            }
+          }
+          for (int q : pose_vars_) {
+            if (values) {
+              values[e++] = Enabled(j) ? -decay * hprev.g[q] : 0.0;
+            } else {
+              iRow[e] = row;
+              jCol[e++] = X(k - 1) + Model::kPose[q];
+            }
+          }
+          if (values) {
+            values[e++] = 1.0;
+          } else {
+            iRow[e] = row;
+            jCol[e++] = Slack(k, j, b);
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  bool eval_h(Index, const Number* z, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* iRow, Index* jCol, Number* values) override {
+    if (!values) {
+      int e = 0;
+      for (int k = 0; k <= p_; ++k) {
+        const int size = k < p_ ? kNb : kNx;
+        for (int r = 0; r < size; ++r) {
+          for (int c = 0; c <= r; ++c) {
+            iRow[e] = X(k) + r;
+            jCol[e++] = X(k) + c;
+          }
+        }
+      }
+      for (int k = 1; k < p_; ++k) {
+        for (int i = 0; i < kNu; ++i) {
+          iRow[e] = U(k) + i;
+          jCol[e++] = U(k - 1) + i;
+        }
+      }
+      for (int i = p_ * kNb + kNx; i < n_; ++i) {
+        iRow[e] = jCol[e] = i;
+        ++e;
+      }
+      return true;
+    }
+    std::vector<Eigen::Matrix<double, kNb, kNb>> blocks(p_ + 1);
+    for (auto& block : blocks) block.setZero();
+    for (int k = 0; k < p_; ++k) {
+      auto& B = blocks[k];
+      if (k > 0) {
+        for (int i = 0; i < kNx; ++i) B(i, i) += 2.0 * obj_factor * config_.Q[i];
+      }
+      for (int i = 0; i < kNu; ++i) {
+        double d = config_.R[i] + config_.S[i] + (k < p_ - 1 ? config_.S[i] : 0.0);
+        B(kNx + i, kNx + i) += 2.0 * obj_factor * d;
+      }
+      B -= StepLagrangianHessian(z + X(k), z + U(k), lambda + k * kNx);
+    }
+    for (int i = 0; i < kNx; ++i) blocks[p_](i, i) += 2.0 * obj_factor * config_.Q[i];
+    const double decay = 1.0 - config_.cbf_gamma;
+    for (int k = 1; k <= p_; ++k) {
+      for (int j = 0; j < config_.obstacle_slots; ++j) {
+        if (!Enabled(j)) continue;
+        for (int b = 0; b < balls_; ++b) {
+          const double mu = lambda[ObsRow(k, j, b)];
+          if (mu == 0.0) continue;
+          AddPoseHessian(HJet(z + X(k), k, j, b), mu, &blocks[k]);
+          if (decay != 0.0)
+            AddPoseHessian(HJet(z + X(k - 1), k - 1, j, b), -mu * decay, &blocks[k - 1]);
+        }
+      }
+    }
+    int e = 0;
+    for (int k = 0; k <= p_; ++k) {
+      const int size = k < p_ ? kNb : kNx;
+      for (int r = 0; r < size; ++r) {
+        for (int c = 0; c <= r; ++c) values[e++] = blocks[k](r, c);
+      }
+    }
+    for (int k = 1; k < p_; ++k) {
+      for (int i = 0; i < kNu; ++i) values[e++] = -2.0 * obj_factor * config_.S[i];
+    }
+    for (int i = p_ * kNb + kNx; i < n_; ++i)
+      values[e++] = 2.0 * obj_factor * config_.slack_penalty;
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* z, const Number* z_L,
+                         const Number* z_U, Index, const Number* g, const Number* lambda, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    last_status_ = status;
+    last_ok_ = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+    // An iterate cut off by the iteration or time limit is still a usable (suboptimal) plan
+    // when it satisfies the constraints; bounds hold at every interior-point iterate.
+    last_inexact_ = !last_ok_ &&
+                    (status == Ipopt::MAXITER_EXCEEDED || status == Ipopt::CPUTIME_EXCEEDED) &&
+                    g != nullptr && MaxViolation(g) <= kUsableViolation;
+    if (!last_ok_ && !last_inexact_) return;
+    sol_.assign(z, z + n_);
+    sol_zl_.assign(z_L, z_L + n_);
+    sol_zu_.assign(z_U, z_U + n_);
+    sol_lambda_.assign(lambda, lambda + m_);
+    sol_slot_ids_ = par_.slot_ids;
+    has_solution_ = true;
+  }
+
+ private:
+  int X(int k) const { return k * kNb; }
+  int U(int k) const { return k * kNb + kNx; }
+  int Slack(int k, int j, int b) const {
+    return p_ * kNb + kNx + ((k - 1) * config_.obstacle_slots + j) * balls_ + b;
+  }
+  int ObsRow(int k, int j, int b) const {
+    return p_ * kNx + ((k - 1) * config_.obstacle_slots + j) * balls_ + b;
+  }
+  static constexpr double kUsableViolation = 1e-4;
+  double MaxViolation(const Number* g) const {
+    double v = 0.0;
+    for (int r = 0; r < p_ * kNx; ++r) v = std::max(v, std::abs(g[r]));
+    for (int r = p_ * kNx; r < m_; ++r) v = std::max(v, -g[r]);
+    return v;
+  }
+  bool Enabled(int slot) const { return par_.obstacles[0][slot].enabled; }
+  double PreviousInput(const Number* z, int k, int i) const {
+    return k == 0 ? par_.u_prev[i] : z[U(k - 1) + i];
+  }
+
+  template <class S>
+  void Pose(const S* x, S pose[5]) const {
+    for (int q = 0; q < 5; ++q) pose[q] = Model::kPose[q] >= 0 ? x[Model::kPose[q]] : S(0.0);
+  }
+  double H(const double* x, int k, int j, int b) const {
+    double pose[5];
+    Pose(x, pose);
+    return ObstacleValue(pose, config_.ball_offsets[b], par_.obstacles[k][j]);
+  }
+  Jet2<5> HJet(const double* x, int k, int j, int b) const {
+    Jet2<5> pose[5];
+    for (int q = 0; q < 5; ++q) {
+      pose[q] = Model::kPose[q] >= 0 ? Jet2<5>::Variable(x[Model::kPose[q]], q) : Jet2<5>(0.0);
+    }
+    return ObstacleValue(pose, config_.ball_offsets[b], par_.obstacles[k][j]);
+  }
+  void AddPoseHessian(const Jet2<5>& h, double weight,
+                      Eigen::Matrix<double, kNb, kNb>* block) const {
+    for (int a : pose_vars_) {
+      for (int c : pose_vars_) (*block)(Model::kPose[a], Model::kPose[c]) += weight * h.h(a, c);
+    }
+  }
+
+  Eigen::Matrix<double, kNx, kNb> StepJacobian(const double* x, const double* u) const {
+    using J1 = Jet1<kNb>;
+    J1 xs[kNx], us[kNu], xn[kNx];
+    for (int i = 0; i < kNx; ++i) xs[i] = J1::Variable(x[i], i);
+    for (int i = 0; i < kNu; ++i) us[i] = J1::Variable(u[i], kNx + i);
+    model_.Step(xs, us, xn);
+    Eigen::Matrix<double, kNx, kNb> J;
+    for (int i = 0; i < kNx; ++i) J.row(i) = xn[i].g.transpose();
+    return J;
+  }
+
+  // sum_i lambda_i * Hessian(f_i) over the block [x; u].
+  Eigen::Matrix<double, kNb, kNb> StepLagrangianHessian(const double* x, const double* u,
+                                                        const double* lambda) const {
+    using J2 = Jet2<kNa>;
+    J2 xs[kNx], us[kNu], xn[kNx];
+    for (int i = 0; i < kNx; ++i) xs[i] = J2(x[i]);
+    for (int i = 0; i < kNu; ++i) us[i] = J2(u[i]);
+    for (int a = 0; a < kNa; ++a) {
+      const int v = Model::kActive[a];
+      if (v < kNx) {
+        xs[v] = J2::Variable(x[v], a);
+      } else {
+        us[v - kNx] = J2::Variable(u[v - kNx], a);
+      }
+    }
+    model_.Step(xs, us, xn);
+    Eigen::Matrix<double, kNa, kNa> h = Eigen::Matrix<double, kNa, kNa>::Zero();
+    for (int i = 0; i < kNx; ++i) {
+      if (lambda[i] != 0.0) h += lambda[i] * xn[i].h;
+    }
+    Eigen::Matrix<double, kNb, kNb> out = Eigen::Matrix<double, kNb, kNb>::Zero();
+    for (int a = 0; a < kNa; ++a) {
+      for (int c = 0; c < kNa; ++c) out(Model::kActive[a], Model::kActive[c]) = h(a, c);
+    }
+    return out;
+  }
+
+  void SetInitialState() {
+    for (int i = 0; i < kNx; ++i) z_[X(0) + i] = par_.x0[i];
+  }
+
+  // Re-runs the model from the measured x_0 under the shifted inputs, so the warm start
+  // satisfies the dynamics (kept strictly inside the state bounds where they bind).
+  void ResimulateStates() {
+    for (int k = 0; k < p_; ++k) {
+      model_.Step(&z_[X(k)], &z_[U(k)], &z_[X(k + 1)]);
+      for (int i = 0; i < kNx; ++i) {
+        double& v = z_[X(k + 1) + i];
+        v = std::clamp(v, std::min(config_.state_min[i], par_.x0[i]),
+                       std::max(config_.state_max[i], par_.x0[i]));
+      }
+    }
+  }
+
+  void Rollout() {
+    std::fill(z_.begin(), z_.end(), 0.0);
+    std::fill(zl_.begin(), zl_.end(), 0.0);
+    std::fill(zu_.begin(), zu_.end(), 0.0);
+    std::fill(lambda_.begin(), lambda_.end(), 0.0);
+    SetInitialState();
+    for (int k = 0; k < p_; ++k) {
+      for (int i = 0; i < kNu; ++i) {
+        z_[U(k) + i] = std::clamp(par_.u_prev[i], config_.input_min[i], config_.input_max[i]);
+      }
+      model_.Step(&z_[X(k)], &z_[U(k)], &z_[X(k + 1)]);
+      for (int i = 0; i < kNx; ++i) {
+        double& v = z_[X(k + 1) + i];
+        v = std::clamp(v, config_.state_min[i], config_.state_max[i]);
+      }
+    }
+    for (int k = 1; k <= p_; ++k) {
+      for (int j = 0; j < config_.obstacle_slots; ++j) {
+        for (int b = 0; b < balls_; ++b) {
+          double h = 0.0;
+          if (Enabled(j)) {
+            h = H(&z_[X(k)], k, j, b) - (1.0 - config_.cbf_gamma) * H(&z_[X(k - 1)], k - 1, j, b);
+          }
+          z_[Slack(k, j, b)] = std::max(0.0, -h);
+        }
+      }
+    }
+  }
+
+  // Copies the stored solution shifted by `steps` stages (the tail repeats the last stage).
+  void ShiftFromSolution(int steps) {
+    for (int k = 0; k <= p_; ++k) {
+      const int src = std::min(k + steps, p_);
+      for (int i = 0; i < kNx; ++i) CopyVar(X(src) + i, X(k) + i);
+      if (k < p_) {
+        const int srcu = std::min(k + steps, p_ - 1);
+        for (int i = 0; i < kNu; ++i) CopyVar(U(srcu) + i, U(k) + i);
+      }
+    }
+    for (int k = 0; k < p_; ++k) {
+      const int src = std::min(k + steps, p_ - 1);
+      for (int i = 0; i < kNx; ++i) lambda_[k * kNx + i] = sol_lambda_[src * kNx + i];
+    }
+    for (int k = 1; k <= p_; ++k) {
+      const int src = std::min(k + steps, p_);
+      for (int j = 0; j < config_.obstacle_slots; ++j) {
+        const bool same = j < static_cast<int>(par_.slot_ids.size()) &&
+                          j < static_cast<int>(sol_slot_ids_.size()) &&
+                          par_.slot_ids[j] == sol_slot_ids_[j];
+        for (int b = 0; b < balls_; ++b) {
+          lambda_[ObsRow(k, j, b)] = same ? sol_lambda_[ObsRow(src, j, b)] : 0.0;
+          if (same) {
+            CopyVar(Slack(src, j, b), Slack(k, j, b));
+          } else {
+            z_[Slack(k, j, b)] = 0.0;
+            zl_[Slack(k, j, b)] = 1.0;
+            zu_[Slack(k, j, b)] = 0.0;
+          }
+        }
+      }
+    }
+  }
+  void CopyVar(int from, int to) {
+    z_[to] = sol_[from];
+    zl_[to] = sol_zl_[from];
+    zu_[to] = sol_zu_[from];
+  }
+
+  Model model_;
+  MpcConfig config_;
+  MpcParameters par_;
+  int p_ = 0, balls_ = 0, rows_per_stage_ = 0, n_ = 0, m_ = 0;
+  std::vector<int> pose_vars_;
+  std::vector<double> z_, zl_, zu_, lambda_;                // next starting point
+  std::vector<double> sol_, sol_zl_, sol_zu_, sol_lambda_;  // last successful solution
+  std::vector<int> sol_slot_ids_;
+  bool has_solution_ = false;
+  bool last_ok_ = false;
+  bool last_inexact_ = false;
+  Ipopt::SolverReturn last_status_ = Ipopt::INTERNAL_ERROR;
+};
+
+}  // namespace auvsim

@@ -1,0 +1,259 @@
+// The MPC controller in closed loop with the 6-DOF plant (engine/plant/plant.h), without the
+// run loop: avoidance with the real hull (every sampled hull-surface point stays outside the
+// uninflated obstacle), goal reached, tracking, and failure handling.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "control/mpc/mpc_controller.h"
+#include "engine/plant/plant.h"
+#include "engine/spec/load_world.h"
+#include "engine/world/world.h"
+
+namespace auvsim {
+namespace {
+
+struct LoopResult {
+  bool goal_reached = false;
+  double goal_time = 0.0;
+  double min_level = 1e9;  // min over hull points of the obstacle's normalized level (>1 outside)
+  double mean_tracking_error = 0.0;
+  std::map<std::string, double> mpc;
+  std::vector<std::string> log;
+  bool commands_finite = true;
+};
+
+// Hull surface samples in body axes: capsule of the world's hull.
+std::vector<Vec3> HullPoints(const HullSpec& hull) {
+  std::vector<Vec3> pts;
+  const double half = 0.5 * (hull.length - hull.diameter), r = 0.5 * hull.diameter;
+  for (int i = 0; i <= 20; ++i) {
+    const double s = -half + i * half / 10;
+    for (int a = 0; a < 12; ++a) {
+      const double ang = a * M_PI / 6;
+      pts.emplace_back(hull.center_offset + s, r * std::cos(ang), r * std::sin(ang));
+    }
+  }
+  pts.emplace_back(hull.center_offset + half + r, 0, 0);
+  pts.emplace_back(hull.center_offset - half - r, 0, 0);
+  return pts;
+}
+
+double ObstacleLevel(const ObstacleSpec& spec, const Vec3& p) {
+  if (const auto* e = std::get_if<EllipsoidSpec>(&spec)) {
+    return ((p - e->center).array() / e->radii.array()).square().sum();
+  }
+  const auto& c = std::get<CylinderSpec>(spec);
+  if (std::abs(p.z() - c.center.z()) > 0.5 * c.height) return 1e9;
+  const Eigen::Vector2d d = (p - c.center).head<2>();
+  return (d.array() / c.radii.array()).square().sum();
+}
+
+LoopResult RunLoop(const std::string& yaml) {
+  const LoadedWorld loaded = LoadWorldString(yaml, "closed_loop_test");
+  const World world = CompileWorld(loaded);
+  std::unique_ptr<Controller> controller = MakeMpcController(world);
+  Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
+  const int substeps =
+      static_cast<int>(std::lround(world.spec.controller.period * world.spec.physics.rate));
+  const std::vector<Vec3> hull = HullPoints(world.spec.vehicle.hull);
+  ObstacleStates obstacles;
+  for (size_t i = 0; i < world.spec.obstacles.size(); ++i) {
+    ObstacleState o;
+    o.id = static_cast<int>(i);
+    std::visit(
+        [&o](const auto& s) {
+          if constexpr (requires { s.center; }) o.center = s.center;
+        },
+        world.spec.obstacles[i]);
+    obstacles.push_back(o);
+  }
+  LoopResult out;
+  double error_sum = 0.0;
+  int error_count = 0;
+  while (plant.time() < world.spec.mission.duration) {
+    const VehicleState s = plant.State();
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(s.euler.z(), Vec3::UnitZ()) *
+                               Eigen::AngleAxisd(s.euler.y(), Vec3::UnitY()) *
+                               Eigen::AngleAxisd(s.euler.x(), Vec3::UnitX()))
+                                  .toRotationMatrix();
+    for (const ObstacleSpec& o : world.spec.obstacles) {
+      for (const Vec3& h : hull)
+        out.min_level = std::min(out.min_level, ObstacleLevel(o, s.position + R * h));
+    }
+    if (world.spec.mission.goal && (s.position - world.spec.mission.goal->position).norm() <
+                                       world.spec.mission.goal->tolerance) {
+      out.goal_reached = true;
+      out.goal_time = plant.time();
+      break;
+    }
+    if (world.reference.active() && plant.time() >= world.spec.mission.tracking_window_start) {
+      error_sum += (s.position - world.reference.Position(plant.time())).norm();
+      ++error_count;
+    }
+    ControlRequest request;
+    request.t = plant.time();
+    request.measured = s;
+    request.applied = plant.Actuators();
+    request.obstacles = &obstacles;
+    const ControlResult result = controller->Compute(request);
+    out.commands_finite = out.commands_finite && result.command.allFinite();
+    plant.SetCommand(result.command);
+    plant.Advance(substeps);
+    for (const std::string& line : controller->DrainLog()) out.log.push_back(line);
+  }
+  std::map<std::string, std::map<std::string, double>> metrics;
+  controller->ReportMetrics(&metrics);
+  out.mpc = metrics["mpc"];
+  out.mean_tracking_error = error_count ? error_sum / error_count : 0.0;
+  return out;
+}
+
+const char* kHorizontal = R"(
+vehicle:
+  coefficients: {B: 299.0}
+  actuation:
+    kind: underactuated
+    thrust: {min: 0, max: 4.4}
+    rudder: {min: -0.5236, max: 0.5236}
+  initial: {x: 0, y: 0, z: 5, u: 1.5}
+obstacles:
+  - cylinder: {center: [15, 0.3, 5], radii: [1.0, 2.0], height: 10}
+mission:
+  duration: 45
+  goal: {position: [30, 0, 5], tolerance: 1.0}
+controller:
+  kind: mpc
+  period: 0.1
+  mpc:
+    model: horizontal
+    horizon: 30
+    Q: [1e-6, 1e-6, 1e-6, 10, 10, 0.1]
+    R: [1e-3, 1e-3]
+    S: [1e-6, 1e-6]
+    input_min: [0, -0.5236]
+    input_max: [4.4, 0.5236]
+    state_min: [0, -0.9, -0.4363, -.inf, -.inf, -.inf]
+    state_max: [2, 0.9, 0.4363, .inf, .inf, .inf]
+    obstacle_selection: {mode: nearest, dir: 6}
+    slack_penalty: 1e5
+    cbf_gamma: 0.3
+physics: {rate: 200}
+)";
+
+TEST(MpcClosedLoopTest, HorizontalAvoidsACylinderWithTheRealHullAndReachesTheGoal) {
+  LoopResult r = RunLoop(kHorizontal);
+  EXPECT_TRUE(r.goal_reached);
+  EXPECT_GT(r.min_level, 1.0) << "a hull point entered the obstacle";
+  EXPECT_TRUE(r.commands_finite);
+  EXPECT_GT(r.mpc["solves"], 100);
+  EXPECT_LE(r.mpc["failures"], 0.05 * r.mpc["solves"]);
+  for (const auto& line : r.log) std::cout << line << "\n";
+  std::cout << "goal at " << r.goal_time << " s, min level " << r.min_level << ", median "
+            << r.mpc["solve_ms.median"] << " ms, failures " << r.mpc["failures"] << "\n";
+}
+
+TEST(MpcClosedLoopTest, Model3dAvoidsAnEllipsoidAndReachesADeeperGoal) {
+  LoopResult r = RunLoop(R"(
+vehicle:
+  coefficients: {B: 299.0}  # neutral, as in worlds/paper/3d.base.yaml
+  actuation:
+    kind: underactuated
+    thrust: {min: 0, max: 4.4}
+    rudder: {min: -0.6109, max: 0.6109}
+    stern: {min: -0.5236, max: 0.5236}
+  initial: {x: 0, y: 0, z: 2, u: 1.5}
+obstacles:
+  - ellipsoid: {center: [14, 1, 6], radii: [2, 2, 2]}
+mission:
+  duration: 60
+  goal: {position: [30, 2, 10], tolerance: 1.0}
+controller:
+  kind: mpc
+  period: 0.2
+  mpc:
+    model: 3d
+    horizon: 15
+    Q: [1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 10, 10, 10, 0.1, 0.1]
+    R: [1e-3, 1e-3, 1e-3]
+    S: [1e-6, 1e-6, 1e-6]
+    input_min: [0, -0.6109, -0.5236]
+    input_max: [4.4, 0.6109, 0.5236]
+    state_min: [0, -0.9, -0.9, -0.5236, -0.4363, -.inf, -.inf, -.inf, -1.3963, -.inf]
+    state_max: [2, 0.9, 0.9, 0.5236, 0.4363, .inf, .inf, .inf, 1.3963, .inf]
+    obstacle_selection: {mode: nearest, dir: 6}
+    slack_penalty: 1e5
+    cbf_gamma: 0.3
+physics: {rate: 200}
+)");
+  EXPECT_TRUE(r.goal_reached);
+  EXPECT_GT(r.min_level, 1.0);
+  EXPECT_LE(r.mpc["failures"], 0.05 * r.mpc["solves"]);
+  std::cout << "goal at " << r.goal_time << " s, min level " << r.min_level << ", median "
+            << r.mpc["solve_ms.median"] << " ms, failures " << r.mpc["failures"] << "\n";
+}
+
+TEST(MpcClosedLoopTest, Tracking6dofFollowsAFeasibleSpiral) {
+  LoopResult r = RunLoop(R"(
+vehicle:
+  actuation:
+    kind: fully_actuated
+    tau_min: [-500, -500, -500, -50, -100, -100]
+    tau_max: [500, 500, 500, 50, 100, 100]
+  initial: {x: -9.115943, y: 7.803454, z: 5, psi: -2.278760}
+mission:
+  duration: 40
+  reference: {kind: spiral, radius: 10, omega: 0.1, phase: 15, climb: 0.04, z0: 5}
+  tracking_window_start: 20
+controller:
+  kind: mpc
+  period: 0.1
+  mpc:
+    model: tracking_6dof
+    horizon: 20
+    Q: [1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 10, 10, 10, 1e-2, 1e-2, 10]
+    R: [1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3]
+    S: [1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2]
+    input_min: [0, -0.4363, -0.4363, -0.05, -0.5236, -0.5236]
+    input_max: [4.4, 0.4363, 0.4363, 0.05, 0.5236, 0.5236]
+    state_min: [0, -0.5, -0.5, -0.3491, -0.5236, -0.5236, -.inf, -.inf, -.inf, -.inf, -1.3963, -.inf]
+    state_max: [1.55, 0.5, 0.5, 0.3491, 0.5236, 0.5236, .inf, .inf, .inf, .inf, 1.3963, .inf]
+physics: {rate: 200}
+)");
+  // A 1 m/s reference within the bounds: after 20 s the mean error must be small (0.3 m: the
+  // model ignores roll from the plant's coupling; the paper reports 0.227 m for its MPC).
+  EXPECT_LT(r.mean_tracking_error, 0.3);
+  EXPECT_LE(r.mpc["failures"], 0.05 * r.mpc["solves"]);
+  std::cout << "mean error " << r.mean_tracking_error << " m, median " << r.mpc["solve_ms.median"]
+            << " ms, failures " << r.mpc["failures"] << "\n";
+}
+
+TEST(MpcClosedLoopTest, FailedSolvesAreCountedLoggedAndNeverCrash) {
+  std::string yaml = kHorizontal;
+  yaml.replace(yaml.find("duration: 45"), 12, "duration: 3");
+  yaml += "    ipopt: {max_iter: 1}\n";
+  yaml.replace(yaml.find("physics: {rate: 200}\n"), 21, "");
+  yaml += "physics: {rate: 200}\n";
+  LoopResult r = RunLoop(yaml);
+  // One iteration never converges: each solve is either a failure (previous plan applied) or
+  // stopped at a feasible iterate; both are counted and logged.
+  EXPECT_TRUE(r.commands_finite);
+  EXPECT_EQ(r.mpc["failures"] + r.mpc["inexact"], r.mpc["solves"]);
+  EXPECT_GT(r.mpc["solves"], 0);
+  ASSERT_EQ(r.log.size(), static_cast<size_t>(r.mpc["solves"]));
+  for (const std::string& line : r.log)
+    EXPECT_NE(line.find("mpc solve"), std::string::npos) << line;
+}
+
+TEST(MpcClosedLoopTest, RejectsAModelThatDoesNotMatchTheActuation) {
+  std::string yaml = kHorizontal;
+  yaml.replace(yaml.find("model: horizontal"), 17, "model: tracking_6dof");
+  EXPECT_THROW(RunLoop(yaml), std::exception);
+}
+
+}  // namespace
+}  // namespace auvsim

@@ -1,0 +1,179 @@
+// Exact derivatives of the MPC NLP (gradient, constraint Jacobian, Lagrangian Hessian) against
+// central finite differences, for every prediction model, with obstacle constraints, the
+// discrete-time CBF coupling (gamma < 1) and random multipliers.
+// Tolerance: |exact - fd| <= 1e-4 * (1 + |exact|) with step 1e-6 (the FD truncation error of
+// these smooth functions is ~1e-8 relative; v|v| terms are kept away from v = 0).
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "control/models/horizontal_model.h"
+#include "control/models/model_3d.h"
+#include "control/models/tracking_model.h"
+#include "control/mpc/mpc_nlp_impl.h"
+#include "engine/spec/world_spec.h"
+
+namespace auvsim {
+namespace {
+
+using Ipopt::Index;
+
+template <class Model>
+MpcConfig MakeConfig(int horizon) {
+  MpcConfig c;
+  c.horizon = horizon;
+  const int nx = Model::kNx, nu = Model::kNu;
+  c.Q = Eigen::VectorXd::LinSpaced(nx, 0.5, 3.0);
+  c.R = Eigen::VectorXd::Constant(nu, 0.2);
+  c.S = Eigen::VectorXd::Constant(nu, 0.7);
+  c.state_min = Eigen::VectorXd::Constant(nx, -kInf);
+  c.state_max = Eigen::VectorXd::Constant(nx, kInf);
+  c.input_min = Eigen::VectorXd::Constant(nu, -10);
+  c.input_max = Eigen::VectorXd::Constant(nu, 10);
+  c.obstacle_slots = 2;
+  c.ball_offsets = {-0.4, 0.0, 0.4};
+  c.cbf_gamma = 0.3;
+  c.slack_penalty = 5.0;
+  return c;
+}
+
+template <class Model>
+MpcParameters MakeParameters(const MpcConfig& c, std::mt19937* rng, bool planar_only) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  MpcParameters p;
+  p.x0 = Eigen::VectorXd::Zero(Model::kNx);
+  p.u_prev = Eigen::VectorXd::Constant(Model::kNu, 0.3);
+  for (int k = 0; k <= c.horizon; ++k) {
+    Eigen::VectorXd r(Model::kNx);
+    for (int i = 0; i < Model::kNx; ++i) r[i] = U(*rng);
+    p.x_ref.push_back(r);
+  }
+  p.obstacles.assign(c.horizon + 1, std::vector<StageObstacle>(c.obstacle_slots));
+  for (int k = 0; k <= c.horizon; ++k) {
+    p.obstacles[k][0] = {true, true, Vec3(1.0 + 0.1 * k, 0.5, 0.0), Vec3(1.5, 0.8, 1.0)};
+    p.obstacles[k][1] = {true, planar_only, Vec3(-0.5, 1.0 - 0.05 * k, 0.3), Vec3(0.9, 1.3, 0.7)};
+  }
+  p.slot_ids = {0, 1};
+  return p;
+}
+
+// A random point with velocities away from zero (|.| terms) and moderate angles.
+template <class Model>
+std::vector<double> RandomPoint(int n, std::mt19937* rng) {
+  std::uniform_real_distribution<double> mag(0.2, 1.2), sign(0.0, 1.0);
+  std::vector<double> z(n);
+  for (double& v : z) v = (sign(*rng) < 0.5 ? -1 : 1) * mag(*rng);
+  return z;
+}
+
+template <class Model>
+void CheckDerivatives(const Model& model, bool planar_only) {
+  std::mt19937 rng(7);
+  const MpcConfig config = MakeConfig<Model>(4);
+  MpcNlp<Model> nlp(model, config);
+  nlp.SetParameters(MakeParameters<Model>(config, &rng, planar_only));
+  Index n, m, nnz_j, nnz_h;
+  Ipopt::TNLP::IndexStyleEnum style;
+  ASSERT_TRUE(nlp.get_nlp_info(n, m, nnz_j, nnz_h, style));
+  std::vector<double> z = RandomPoint<Model>(n, &rng);
+  // Forward speed positive and angles small keep every model in its valid region.
+  for (int k = 0; k <= config.horizon; ++k) z[k * (Model::kNx + Model::kNu)] = 1.0 + 0.1 * k;
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<double> lambda(m);
+  for (double& l : lambda) l = U(rng);
+  const double obj_factor = 0.7;
+  const double h = 1e-6;
+  auto close = [](double exact, double fd) {
+    return std::abs(exact - fd) <= 1e-4 * (1 + std::abs(exact));
+  };
+
+  // Gradient.
+  std::vector<double> grad(n);
+  nlp.eval_grad_f(n, z.data(), true, grad.data());
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> zp = z, zm = z;
+    zp[i] += h;
+    zm[i] -= h;
+    double fp, fm;
+    nlp.eval_f(n, zp.data(), true, fp);
+    nlp.eval_f(n, zm.data(), true, fm);
+    EXPECT_PRED2(close, grad[i], (fp - fm) / (2 * h)) << "gradient entry " << i;
+  }
+
+  // Jacobian (dense reconstruction from the sparse triplets).
+  std::vector<Index> rows(nnz_j), cols(nnz_j);
+  std::vector<double> vals(nnz_j);
+  nlp.eval_jac_g(n, z.data(), true, m, nnz_j, rows.data(), cols.data(), nullptr);
+  nlp.eval_jac_g(n, z.data(), true, m, nnz_j, nullptr, nullptr, vals.data());
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+  for (int e = 0; e < nnz_j; ++e) J(rows[e], cols[e]) += vals[e];
+  Eigen::MatrixXd Jfd(m, n);
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> zp = z, zm = z;
+    zp[i] += h;
+    zm[i] -= h;
+    Eigen::VectorXd gp(m), gm(m);
+    nlp.eval_g(n, zp.data(), true, m, gp.data());
+    nlp.eval_g(n, zm.data(), true, m, gm.data());
+    Jfd.col(i) = (gp - gm) / (2 * h);
+  }
+  int jac_bad = 0;
+  for (int r = 0; r < m; ++r) {
+    for (int c = 0; c < n; ++c) jac_bad += !close(J(r, c), Jfd(r, c));
+  }
+  EXPECT_EQ(jac_bad, 0) << "max |J - Jfd| = " << (J - Jfd).cwiseAbs().maxCoeff();
+
+  // Hessian of the Lagrangian vs finite differences of its gradient.
+  std::vector<Index> hr(nnz_h), hc(nnz_h);
+  std::vector<double> hv(nnz_h);
+  nlp.eval_h(n, z.data(), true, obj_factor, m, lambda.data(), true, nnz_h, hr.data(), hc.data(),
+             nullptr);
+  nlp.eval_h(n, z.data(), true, obj_factor, m, lambda.data(), true, nnz_h, nullptr, nullptr,
+             hv.data());
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  for (int e = 0; e < nnz_h; ++e) {
+    ASSERT_GE(hr[e], hc[e]) << "Hessian entries must be in the lower triangle";
+    H(hr[e], hc[e]) += hv[e];
+    if (hr[e] != hc[e]) H(hc[e], hr[e]) += hv[e];
+  }
+  Eigen::Map<const Eigen::VectorXd> lam(lambda.data(), m);
+  auto lagrangian_gradient = [&](const std::vector<double>& zz) {
+    std::vector<double> g(n);
+    nlp.eval_grad_f(n, zz.data(), true, g.data());
+    std::vector<double> v(nnz_j);
+    nlp.eval_jac_g(n, zz.data(), true, m, nnz_j, nullptr, nullptr, v.data());
+    Eigen::VectorXd out = obj_factor * Eigen::Map<Eigen::VectorXd>(g.data(), n);
+    for (int e = 0; e < nnz_j; ++e) out[cols[e]] += lam[rows[e]] * v[e];
+    return out;
+  };
+  Eigen::MatrixXd Hfd(n, n);
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> zp = z, zm = z;
+    zp[i] += h;
+    zm[i] -= h;
+    Hfd.col(i) = (lagrangian_gradient(zp) - lagrangian_gradient(zm)) / (2 * h);
+  }
+  int hess_bad = 0;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) hess_bad += !close(H(r, c), Hfd(r, c));
+  }
+  EXPECT_EQ(hess_bad, 0) << "max |H - Hfd| = " << (H - Hfd).cwiseAbs().maxCoeff();
+}
+
+TEST(MpcDerivativesTest, TrackingModelMatchesFiniteDifferences) {
+  CheckDerivatives(TrackingModel(0.1), false);
+}
+
+TEST(MpcDerivativesTest, HorizontalModelMatchesFiniteDifferences) {
+  CheckDerivatives(HorizontalModel(Remus100Coefficients{}, 0.1), true);
+}
+
+TEST(MpcDerivativesTest, Model3dMatchesFiniteDifferences) {
+  // 0.2 s: two Euler substeps, so the composition is checked as well.
+  CheckDerivatives(Model3d(Remus100Coefficients{}, 0.2), false);
+}
+
+}  // namespace
+}  // namespace auvsim

@@ -1,0 +1,12 @@
+# Paper eq. 58: x = 15 cos(t/5), y = z = 0.3 t, x0 position (30, 15, -15). Peak reference speed
+# 3.03 m/s, twice the u <= 1.55 m/s bound: the paper's 0.577 m error cannot hold.
+include: tracking.base.yaml
+vehicle:
+  initial: {x: 30, y: 15, z: -15}
+mission:
+  duration: 100
+  reference: {kind: sinusoid, amplitude: 15, omega: 0.2, vy: 0.3, vz: 0.3, z0: 0}
+  tracking_window_start: 50
+  stop_at_goal: false
+expect:
+  max_tracking_error_m: 12.0   # see README for the measured value
