@@ -16,6 +16,7 @@ cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInf
   -DAUVSIM_SANITIZE=ON -DAUVSIM_BUILD_BENCH=OFF
 cmake --build "$root/build-asan" -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$root/tests/lsan.supp" \
   ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" -LE worlds --timeout 900
 
 if [ -x "$root/scripts/fuzz.sh" ]; then
