@@ -1,8 +1,10 @@
-// GP library figures: one prediction (+ Jacobian) with 100 FITC inducing points, and training
-// (k-means inducing points + hyperparameter fit) on 2000 points. Synthetic residual-like data:
-// 5 inputs (three velocities, two actuator inputs), smooth targets with 1 % noise.
+// GP library figures: one prediction (+ Jacobian) with 100 FITC inducing points, training
+// (k-means inducing points + hyperparameter fit) on 2000 points, and an MPC vs GP-MPC solve.
+// Synthetic residual-like data: 5 inputs (three velocities, two actuator inputs), smooth
+// targets with 1 % noise.
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <random>
 #include <string>
@@ -11,7 +13,12 @@
 #include <benchmark/benchmark.h>
 
 #include "control/gp/gp_model.h"
+#include "control/gp/gp_mpc_controller.h"
 #include "control/gp/seeded_uniform.h"
+#include "control/mpc/mpc_controller.h"
+#include "engine/plant/plant.h"
+#include "engine/spec/load_world.h"
+#include "engine/world/world.h"
 
 namespace auvsim {
 namespace {
@@ -101,6 +108,39 @@ BENCHMARK(BM_GpTrain2000Points)
     ->Arg(400)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+
+// One warm-started MPC solve from the start of worlds/gp/static_c_current_*.yaml: Arg 0 the
+// nominal MPC, Arg 1 the GP-MPC (residual trained once, 600 points, 100 inducing).
+const ResidualGp& CachedResidual(const World& world) {
+  static const ResidualGp residual = ObtainResidualGp(world);
+  return residual;
+}
+
+void BM_MpcSolveInCrossCurrent(benchmark::State& state) {
+  const bool with_gp = state.range(0) == 1;
+  World world;
+  world.file =
+      std::filesystem::path(AUVSIM_SOURCE_DIR) /
+      (with_gp ? "worlds/gp/static_c_current_gp_mpc.yaml" : "worlds/gp/static_c_current_mpc.yaml");
+  world.spec = LoadWorldFile(world.file).spec;
+  std::unique_ptr<Controller> controller =
+      with_gp ? MakeMpcController(world, CachedResidual(world).model) : MakeMpcController(world);
+  Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
+  ControlRequest request;
+  request.measured = plant.State();
+  request.applied = Eigen::VectorXd::Zero(3);
+  controller->Compute(request);  // cold start outside the timing
+  for (auto _ : state) benchmark::DoNotOptimize(controller->Compute(request));
+  std::map<std::string, std::map<std::string, double>> metrics;
+  controller->ReportMetrics(&metrics);
+  state.counters["failures"] = metrics["mpc"]["failures"];
+}
+BENCHMARK(BM_MpcSolveInCrossCurrent)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
 

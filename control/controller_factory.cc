@@ -1,6 +1,7 @@
 #include <stdexcept>
 
 #include "control/controller.h"
+#include "control/gp/gp_mpc_controller.h"
 #include "control/mpc/mpc_controller.h"
 #include "control/open_loop_controller.h"
 #include "engine/world/world.h"
@@ -13,6 +14,7 @@ std::unique_ptr<Controller> MakeController(const World& world) {
     return std::make_unique<OpenLoopController>(spec.schedule, world.NumInputs());
   }
   if (spec.kind == "mpc") return MakeMpcController(world);
+  if (spec.kind == "gp_mpc") return MakeGpMpcController(world);
   throw std::runtime_error("controller.kind '" + spec.kind + "' is not available in this build");
 }
 

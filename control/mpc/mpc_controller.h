@@ -16,9 +16,15 @@
 namespace auvsim {
 
 struct World;
+class GpModel;
 
 // Throws std::runtime_error when the world cannot be controlled this way (wrong actuation kind,
 // wrongly sized weights or bounds).
 std::unique_ptr<Controller> MakeMpcController(const World& world);
+// GP-MPC: the same controller predicting with nominal + `residual` GP mean (eq. 54, exact
+// derivatives through the mean); `residual` must follow ResidualLayoutFor(controller.mpc.model).
+// Throws std::runtime_error for tracking_6dof or a GP of the wrong size.
+std::unique_ptr<Controller> MakeMpcController(const World& world,
+                                              std::shared_ptr<const GpModel> residual);
 
 }  // namespace auvsim

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/cli/commands.h"
+#include "engine/cli/train_gp_command.h"
 #include "engine/run/runner.h"
 #include "engine/spec/load_world.h"
 
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     if (cl.command == "check") return CheckCommand(cl);
     if (cl.command == "render") return RenderCommand(cl);
     if (cl.command == "plot") return PlotCommand(cl);
+    if (cl.command == "train-gp") return TrainGpCommand(cl);
     std::fprintf(stderr, "error: '%s' is not available in this build\n", cl.command.c_str());
     return kExitInternalFailure;
   } catch (const UsageError& e) {
