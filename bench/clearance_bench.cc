@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "control/obstacles/inflation.h"
+#include "control/obstacles/mesh_constraints.h"
 #include "control/obstacles/mesh_ellipsoids.h"
 #include "engine/geometry/clearance.h"
 #include "engine/geometry/mesh_loader.h"
@@ -149,16 +151,68 @@ void BM_MeshPiecesPerControlStep(benchmark::State& state) {
 }
 BENCHMARK(BM_MeshPiecesPerControlStep)->Unit(benchmark::kMicrosecond);
 
+// What the MPC does per control step for mesh obstacles (MeshConstraintSet::Select: translate
+// the cached inflated axis-aligned pieces, pick the nearest to the 11-stage plan, cap 4) in
+// scenes 1-3. Counters: the pieces cached and the axis-aligned enclosure's volume over the
+// oriented piece's, before and after the hull inflation (median and max over the pieces).
+void BM_MeshConstraintsPerControlStep(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const Scene scene = MakeScene(which);
+  const double grow = CoverCapsule(HullSpec{}, 3).radius + 0.3;
+  const MeshConstraintSet set(scene.world, grow);
+  std::vector<Vec3> positions;
+  for (const ObstacleState& o : scene.states) positions.push_back(o.center);
+  std::vector<Vec3> path;
+  double t = 0.0;
+  size_t sink = 0;
+  for (auto _ : state) {
+    path.clear();
+    for (int k = 0; k <= 10; ++k) path.push_back(PoseAt(which, t + 0.2 * k).position);
+    sink += set.Select(positions, path, 30.0, 4, false).size();
+    t = std::fmod(t + 0.137, 40.0);
+  }
+  benchmark::DoNotOptimize(sink);
+  // Conservatism of the axis-aligned choice (oriented inflation: the same Minkowski bound).
+  std::vector<double> raw, inflated;
+  for (size_t i = 0; i < scene.world.meshes.size(); ++i) {
+    if (!scene.world.meshes[i]) continue;
+    const MeshEllipsoids oriented = DecomposeMesh(*scene.world.meshes[i]);
+    for (const EllipsoidPiece& e : oriented.pieces) {
+      const Eigen::VectorXd r = InflateEllipsoid(Eigen::VectorXd(e.radii), grow);
+      inflated.push_back(r.prod());
+    }
+  }
+  size_t n = 0;
+  for (const MeshConstraintPiece& p : set.pieces()) {
+    raw.push_back(p.enclosure_ratio);
+    if (n < inflated.size()) inflated[n] = p.radii.prod() / inflated[n];
+    ++n;
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  state.counters["pieces"] = static_cast<double>(set.pieces().size());
+  state.counters["aa_ratio_median"] = median(raw);
+  state.counters["aa_ratio_max"] = *std::max_element(raw.begin(), raw.end());
+  state.counters["aa_inflated_ratio_median"] = median(inflated);
+  state.counters["aa_inflated_ratio_max"] = *std::max_element(inflated.begin(), inflated.end());
+  state.SetLabel(kSceneNames[which]);
+}
+BENCHMARK(BM_MeshConstraintsPerControlStep)->DenseRange(1, 3)->Unit(benchmark::kMicrosecond);
+
 // Once at load: decomposition of each asset.
 void BM_DecomposeMesh(benchmark::State& state) {
   const char* files[] = {"rock_a.obj", "wreck.obj", "pipeline.obj", "terrain.obj"};
   const auto mesh = LoadTriangleMesh(Asset(files[state.range(0)]), Vec3::Ones());
   MeshEllipsoids out;
   for (auto _ : state) out = DecomposeMesh(*mesh);
-  double worst = 0.0;
+  double worst = 0.0, overhang = 0.0;
   for (double c : out.conservatism) worst = std::max(worst, c);
+  for (double o : out.overhang) overhang = std::max(overhang, o);
   state.counters["pieces"] = static_cast<double>(out.pieces.size());
   state.counters["worst_conservatism"] = worst;
+  state.counters["worst_overhang_m"] = overhang;
   state.SetLabel(files[state.range(0)]);
 }
 BENCHMARK(BM_DecomposeMesh)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);

@@ -223,7 +223,8 @@ TriangleMesh Pipeline() {
 }
 
 // 40 m x 40 m seabed patch: a 32 x 32 heightfield (up to ~1.8 m relief) closed by skirts and a
-// flat bottom at z = 0.
+// flat bottom at z = 0, gridded 8 x 8 (a fan of long bottom triangles would make every piece of
+// the ellipsoid decomposition span the patch and bulge metres above it).
 TriangleMesh Terrain() {
   SplitMix64 rng(404);
   const WaveNoise noise(&rng, 8, 0.08, 0.35);
@@ -245,29 +246,47 @@ TriangleMesh Terrain() {
       m.triangles.push_back({top(i, j), top(i, j + 1), top(i + 1, j)});
       m.triangles.push_back({top(i + 1, j), top(i, j + 1), top(i + 1, j + 1)});
     }
-  // Boundary loop of the top grid, then a bottom copy at z = 0, skirts between, bottom fan.
-  std::vector<int> loop;
-  for (int j = 0; j < cells; ++j) loop.push_back(top(0, j));
-  for (int i = 0; i < cells; ++i) loop.push_back(top(i, cells));
-  for (int j = cells; j > 0; --j) loop.push_back(top(cells, j));
-  for (int i = cells; i > 0; --i) loop.push_back(top(i, 0));
+  // Bottom grid at z = 0 with `step` top cells per bottom cell.
+  const int step = 4, bottom_cells = cells / step;
   const int base = static_cast<int>(m.vertices.size());
-  for (int v : loop) m.vertices.emplace_back(m.vertices[v].x(), m.vertices[v].y(), 0.0);
-  m.vertices.emplace_back(0.0, 0.0, 0.0);
-  const int centre = static_cast<int>(m.vertices.size()) - 1;
-  const int n = static_cast<int>(loop.size());
+  for (int i = 0; i <= bottom_cells; ++i)
+    for (int j = 0; j <= bottom_cells; ++j) {
+      const Vec3& above = m.vertices[top(i * step, j * step)];
+      m.vertices.emplace_back(above.x(), above.y(), 0.0);
+    }
+  auto bottom = [&](int i, int j) { return base + i * (bottom_cells + 1) + j; };
+  // Boundary loops of both grids, in the same direction and from the same corner.
+  auto boundary = [](int n, auto vertex) {
+    std::vector<int> loop;
+    for (int j = 0; j < n; ++j) loop.push_back(vertex(0, j));
+    for (int i = 0; i < n; ++i) loop.push_back(vertex(i, n));
+    for (int j = n; j > 0; --j) loop.push_back(vertex(n, j));
+    for (int i = n; i > 0; --i) loop.push_back(vertex(i, 0));
+    return loop;
+  };
+  const std::vector<int> loop = boundary(cells, top);
+  const std::vector<int> bottom_loop = boundary(bottom_cells, bottom);
+  const int n = static_cast<int>(loop.size()), nb = static_cast<int>(bottom_loop.size());
   // The skirt must run each boundary edge opposite to the top triangle that uses it.
   bool loop_follows_top = false;
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k)
       if (t[k] == loop[0] && t[(k + 1) % 3] == loop[1]) loop_follows_top = true;
   const size_t first_skirt = m.triangles.size();
+  // Skirt: the top edges over each bottom edge P-Q fan to P (first half) and Q (second half),
+  // and one triangle joins the middle top vertex to P-Q.
   for (int k = 0; k < n; ++k) {
-    const int a = loop[k], b = loop[(k + 1) % n], a2 = base + k, b2 = base + (k + 1) % n;
-    m.triangles.push_back({a, b, a2});
-    m.triangles.push_back({b, b2, a2});
-    m.triangles.push_back({centre, a2, b2});
+    const int a = loop[k], b = loop[(k + 1) % n];
+    const int p = bottom_loop[k / step], q = bottom_loop[(k / step + 1) % nb];
+    const int w = k % step;
+    m.triangles.push_back({a, b, w < step / 2 ? p : q});
+    if (w == step / 2) m.triangles.push_back({p, a, q});
   }
+  for (int i = 0; i < bottom_cells; ++i)
+    for (int j = 0; j < bottom_cells; ++j) {
+      m.triangles.push_back({bottom(i, j), bottom(i, j + 1), bottom(i + 1, j)});
+      m.triangles.push_back({bottom(i + 1, j), bottom(i, j + 1), bottom(i + 1, j + 1)});
+    }
   if (loop_follows_top)
     for (size_t t = first_skirt; t < m.triangles.size(); ++t)
       std::swap(m.triangles[t][1], m.triangles[t][2]);

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "control/depth_autopilot.h"
+#include "control/gp/gp_residual_model.h"
+#include "control/gp/residual_training.h"
 #include "control/models/horizontal_model.h"
 #include "control/models/model_3d.h"
 #include "control/models/model_coefficients.h"
@@ -15,6 +17,7 @@
 #include "control/mpc/mpc_solver.h"
 #include "control/mpc/solve_statistics.h"
 #include "control/obstacles/inflation.h"
+#include "control/obstacles/mesh_constraints.h"
 #include "control/obstacles/selection.h"
 #include "engine/plant/remus100_model.h"
 #include "engine/world/world.h"
@@ -44,9 +47,20 @@ void RequireSize(const Eigen::VectorXd& v, int n, const std::string& key) {
   }
 }
 
+// The NLP over `nominal`, or, given a residual GP (GP-MPC), over nominal + GP mean (eq. 54)
+// with the residual layout training uses for this model.
+template <class Model>
+MpcNlpBase* NewMpcNlp(const Model& nominal, const std::shared_ptr<const GpModel>& residual,
+                      const std::string& model_name, const MpcConfig& config) {
+  if (!residual) return new MpcNlp<Model>(nominal, config);
+  const ResidualLayout layout = ResidualLayoutFor(model_name);
+  return new MpcNlp<GpResidualModel<Model>>(
+      GpResidualModel<Model>(nominal, residual, layout.gp_inputs, layout.velocity_indices), config);
+}
+
 class MpcController final : public Controller {
  public:
-  explicit MpcController(const World& world);
+  MpcController(const World& world, std::shared_ptr<const GpModel> residual);
   ControlResult Compute(const ControlRequest& request) override;
   void ReportMetrics(std::map<std::string, std::map<std::string, double>>* metrics) const override;
   std::vector<std::string> DrainLog() override {
@@ -73,6 +87,10 @@ class MpcController final : public Controller {
   ObstacleSelector selector_;
   HullCover cover_;
   std::vector<PreparedObstacle> obstacles_;
+  // Mesh pieces, decomposed once; they fill the slots after the first primitive_slots_, which
+  // hold ellipsoids and cylinders.
+  std::optional<MeshConstraintSet> meshes_;
+  int primitive_slots_ = 0;
   Eigen::VectorXd last_input_;    // model input applied last (u' for tracking)
   int steps_since_solution_ = 0;  // 0 = no stored plan
   std::optional<double> yaw_;     // measured yaw, unwrapped continuously across +-pi
@@ -82,7 +100,7 @@ class MpcController final : public Controller {
   std::vector<std::string> log_;
 };
 
-MpcController::MpcController(const World& world)
+MpcController::MpcController(const World& world, std::shared_ptr<const GpModel> residual)
     : world_(world),
       period_(world.spec.controller.period),
       selector_(world.spec.controller.mpc.obstacle_selection) {
@@ -154,7 +172,6 @@ MpcController::MpcController(const World& world)
   // Obstacles: inflate once for the hull balls plus the margin.
   cover_ = CoverCapsule(vehicle.hull, mpc.hull_balls);
   const double grow = cover_.radius + mpc.safety_margin;
-  bool any_mesh = false;
   for (const ObstacleSpec& spec : world.spec.obstacles) {
     PreparedObstacle o;
     if (const auto* e = std::get_if<EllipsoidSpec>(&spec)) {
@@ -174,33 +191,43 @@ MpcController::MpcController(const World& world)
       o.static_center = c->center;
       o.motion_velocity = c->motion.velocity;
       o.trigger_distance = c->motion.trigger_distance;
-    } else {
-      any_mesh = true;
+    } else if (const auto* m = std::get_if<MeshSpec>(&spec)) {
+      // Constrained piecewise (mesh_constraints.h); the pose moves like a primitive's centre.
+      o.static_center = m->position;
+      o.motion_velocity = m->motion.velocity;
+      o.trigger_distance = m->motion.trigger_distance;
     }
     obstacles_.push_back(o);
   }
-  if (any_mesh) log_.push_back("mpc: mesh obstacles are not constrained by this controller");
   const int has_obstacles =
       std::any_of(obstacles_.begin(), obstacles_.end(), [](const auto& o) { return o.usable; });
-  config_.obstacle_slots = has_obstacles ? selector_.MaxSelected() : 0;
+  primitive_slots_ = has_obstacles ? selector_.MaxSelected() : 0;
+  meshes_.emplace(world, grow);
+  // Mesh pieces get their own slots: the nearest max_obstacles pieces along the predicted path.
+  const int mesh_slots =
+      std::min<int>(meshes_->pieces().size(), mpc.obstacle_selection.max_obstacles);
+  config_.obstacle_slots = primitive_slots_ + mesh_slots;
   config_.ball_offsets = cover_.offsets;
 
   Ipopt::SmartPtr<MpcNlpBase> nlp;
   switch (kind_) {
     case ModelKind::kTracking:
+      if (residual) {
+        throw std::runtime_error("GP-MPC: the tracking_6dof model has no GP residual support");
+      }
       nlp = new MpcNlp<TrackingModel>(TrackingModel(period_), config_);
       plant_model_.emplace(vehicle.coefficients, world.spec.environment.water_density,
                            vehicle.actuation.propeller_torque);
       break;
     case ModelKind::kHorizontal: {
-      nlp = new MpcNlp<HorizontalModel>(HorizontalModel(coeffs, period_), config_);
+      nlp = NewMpcNlp(HorizontalModel(coeffs, period_), residual, mpc.model, config_);
       const double depth =
           world.spec.mission.goal ? world.spec.mission.goal->position.z() : vehicle.initial.z;
       autopilot_.emplace(depth, vehicle.actuation.stern.min, vehicle.actuation.stern.max);
       break;
     }
     case ModelKind::k3d:
-      nlp = new MpcNlp<Model3d>(Model3d(coeffs, period_), config_);
+      nlp = NewMpcNlp(Model3d(coeffs, period_), residual, mpc.model, config_);
       break;
   }
   solver_ = std::make_unique<MpcSolver>(nlp, mpc.ipopt);
@@ -303,7 +330,21 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
       plan[k] = PositionOf(solver_->nlp().SolutionState(k + steps_since_solution_), s);
     }
   }
-  for (int j = 0; j < static_cast<int>(chosen.size()) && j < slots; ++j) {
+  // The stage of the plan at which a resting obstacle is triggered (-1: not within the horizon).
+  auto trigger_stage_of = [&](int id) {
+    if (!may_trigger[id]) return -1;
+    for (int k = 0; k <= p; ++k)
+      if ((plan[k] - centers[id]).norm() < obstacles_[id].trigger_distance) return k;
+    return -1;
+  };
+  // Obstacle position at stage k: its current velocity, then its motion from the trigger on.
+  auto predicted_center = [&](int id, int trigger_stage, int k) {
+    Vec3 c = centers[id] + velocities[id] * (k * period_);
+    if (trigger_stage >= 0 && k > trigger_stage)
+      c += obstacles_[id].motion_velocity * ((k - trigger_stage) * period_);
+    return c;
+  };
+  for (int j = 0; j < static_cast<int>(chosen.size()) && j < primitive_slots_; ++j) {
     const int id = chosen[j];
     const PreparedObstacle& o = obstacles_[id];
     // In the horizontal model the constraint only applies within the inflated depth band.
@@ -312,28 +353,48 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
       continue;
     }
     par->slot_ids[j] = id;
-    int trigger_stage = -1;
-    if (may_trigger[id]) {
-      for (int k = 0; k <= p && trigger_stage < 0; ++k) {
-        Vec3 d = plan[k] - centers[id];
-        if (d.norm() < obstacles_[id].trigger_distance) trigger_stage = k;
-      }
-    }
+    const int trigger_stage = trigger_stage_of(id);
     for (int k = 0; k <= p; ++k) {
       StageObstacle& so = par->obstacles[k][j];
       so.enabled = true;
       so.planar = o.planar;
       so.radii = o.radii;
-      so.center = centers[id] + velocities[id] * (k * period_);
-      if (trigger_stage >= 0 && k > trigger_stage) {
-        so.center += o.motion_velocity * ((k - trigger_stage) * period_);
-      }
+      so.center = predicted_center(id, trigger_stage, k);
     }
     ActiveConstraint ac;
     ac.obstacle = id;
     ac.cylinder = o.cylinder;
     ac.center = centers[id];
     ac.radii = o.radii;
+    active->push_back(ac);
+  }
+
+  // Mesh pieces near the plan; the horizontal model (constant depth) uses planar constraints
+  // within each piece's inflated depth band, like the ellipsoids.
+  if (slots == primitive_slots_) return;
+  const bool planar = kind_ == ModelKind::kHorizontal;
+  const std::vector<PlacedMeshPiece> pieces =
+      meshes_->Select(centers, plan, world_.spec.controller.mpc.obstacle_selection.range,
+                      slots - primitive_slots_, planar);
+  std::vector<int> mesh_trigger(obstacles_.size(), -2);  // -2: not computed yet
+  for (size_t n = 0; n < pieces.size(); ++n) {
+    const int j = primitive_slots_ + static_cast<int>(n);
+    const MeshConstraintPiece& piece = *pieces[n].piece;
+    const int id = piece.obstacle;
+    if (mesh_trigger[id] == -2) mesh_trigger[id] = trigger_stage_of(id);
+    // Distinct from every world obstacle id so a slot's warm start follows the same piece.
+    par->slot_ids[j] = static_cast<int>(obstacles_.size()) + piece.piece;
+    for (int k = 0; k <= p; ++k) {
+      StageObstacle& so = par->obstacles[k][j];
+      so.enabled = true;
+      so.planar = planar;
+      so.radii = piece.radii;
+      so.center = predicted_center(id, mesh_trigger[id], k) + piece.offset;
+    }
+    ActiveConstraint ac;
+    ac.obstacle = id;
+    ac.center = pieces[n].center;
+    ac.radii = piece.radii;
     active->push_back(ac);
   }
 }
@@ -461,7 +522,12 @@ void MpcController::ReportMetrics(
 }  // namespace
 
 std::unique_ptr<Controller> MakeMpcController(const World& world) {
-  return std::make_unique<MpcController>(world);
+  return std::make_unique<MpcController>(world, nullptr);
+}
+
+std::unique_ptr<Controller> MakeMpcController(const World& world,
+                                              std::shared_ptr<const GpModel> residual) {
+  return std::make_unique<MpcController>(world, std::move(residual));
 }
 
 }  // namespace auvsim

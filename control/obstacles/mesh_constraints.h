@@ -1,0 +1,58 @@
+#pragma once
+// Mesh obstacles as the MPC's axis-aligned ellipsoid constraints.
+//
+// Each mesh is decomposed once (DecomposeMesh) into oriented pieces; the MPC's constraint is
+// axis-aligned, and mesh motion is a pure translation, so each piece is turned once into an
+// axis-aligned ellipsoid in NED relative to the mesh position and grown by the hull-ball radius
+// plus the margin (InflateEllipsoid, sound Minkowski bound). Two axis-aligned enclosures of the
+// piece's NED vertices are tried and the smaller kept: AxisAlignedEnclosure of the oriented
+// piece, and the ellipsoid through the corners of the vertices' bounding box; either is then
+// shrunk about its centre until the farthest vertex lies on it (the piece's triangles stay
+// inside by convexity). Per control step only a translation and a selection remain.
+
+#include <vector>
+
+#include "control/obstacles/mesh_ellipsoids.h"
+#include "engine/world/world.h"
+
+namespace auvsim {
+
+// One inflated, axis-aligned constraint ellipsoid of a mesh obstacle.
+struct MeshConstraintPiece {
+  int obstacle = 0;            // index in WorldSpec::obstacles
+  int piece = 0;               // unique over all meshes of the world (for warm starts)
+  Vec3 offset = Vec3::Zero();  // centre relative to the mesh position (NED)
+  Vec3 radii = Vec3::Ones();   // inflated semi-axes (NED axes)
+  double enclosure_ratio = 1;  // volume of the axis-aligned piece / the oriented piece
+};
+
+// A selected piece at the mesh's current position.
+struct PlacedMeshPiece {
+  const MeshConstraintPiece* piece = nullptr;
+  Vec3 center = Vec3::Zero();
+};
+
+class MeshConstraintSet {
+ public:
+  // Decomposes every mesh obstacle of `world` (world.meshes, already scaled). `grow` is the
+  // hull-ball radius plus the safety margin (m, >= 0).
+  MeshConstraintSet(const World& world, double grow, const MeshDecompositionOptions& options = {});
+
+  bool empty() const { return pieces_.empty(); }
+  const std::vector<MeshConstraintPiece>& pieces() const { return pieces_; }
+
+  // The pieces whose inflated ellipsoid may come within `range` of `path` (a lower bound of the
+  // distance: PiecesNearPath's bounding-sphere gap, tightened by the level-set gap), nearest first,
+  // at most `max_pieces`. `mesh_positions[i]` is the current position of world obstacle i (only
+  // mesh entries are read). With `depth_band`, only pieces whose inflated vertical extent contains
+  // path[0].z() (for the constant-depth horizontal model, whose constraint is planar).
+  std::vector<PlacedMeshPiece> Select(const std::vector<Vec3>& mesh_positions,
+                                      const std::vector<Vec3>& path, double range, int max_pieces,
+                                      bool depth_band) const;
+
+ private:
+  std::vector<MeshConstraintPiece> pieces_;
+  std::vector<std::vector<int>> by_obstacle_;  // per world obstacle: indices into pieces_
+};
+
+}  // namespace auvsim
