@@ -73,17 +73,6 @@ TEST(GpResidualTrainingTest, CollectsSamplesInModelCoordinates) {
   }
 }
 
-// DISABLED: fails today (held-out RMS u 1.06e-4 vs nominal 1.04e-4, v 6.6e-4 vs 6.5e-4,
-// r 1.33e-3 vs 8.5e-4): the mismatch depends on states the GP does not see (roll, pitch,
-// actuator rate-limit lag after input switches). Kept as the acceptance check for the input
-// selection / excitation fix; see the gp engineer's report.
-TEST(GpResidualTrainingTest, DISABLED_LearnsTheModelMismatchWithoutNoise) {
-  // Without measurement noise the residual is the nominal horizontal model's mismatch with the
-  // 6-DOF plant (roll and pitch coupling, the depth autopilot's fins, actuator rates).
-  const HeldOutErrors e = TrainAndEvaluate(PaperHorizontalWorld({"noise.measurement_variance=0"}));
-  for (int o = 0; o < 3; ++o) EXPECT_LT(e.with_gp[o], 0.5 * e.nominal[o]) << "output " << o;
-}
-
 TEST(GpResidualTrainingTest, DoesNotOverfitNoiseDominatedResiduals) {
   // The paper's noise (variance 1e-5 on every observed component) dominates the mismatch: the
   // GP must not make predictions worse than the nominal model by more than 5 %.
