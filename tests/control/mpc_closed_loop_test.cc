@@ -218,15 +218,17 @@ controller:
     Q: [1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 10, 10, 10, 1e-2, 1e-2, 10]
     R: [1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3]
     S: [1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2]
-    input_min: [0, -0.4363, -0.4363, -0.05, -0.5236, -0.5236]
+    input_min: [-4.4, -0.4363, -0.4363, -0.05, -0.5236, -0.5236]
     input_max: [4.4, 0.4363, 0.4363, 0.05, 0.5236, 0.5236]
     state_min: [0, -0.5, -0.5, -0.3491, -0.5236, -0.5236, -.inf, -.inf, -.inf, -.inf, -1.3963, -.inf]
     state_max: [1.55, 0.5, 0.5, 0.3491, 0.5236, 0.5236, .inf, .inf, .inf, .inf, 1.3963, .inf]
 physics: {rate: 200}
 )");
-  // A 1 m/s reference within the bounds: after 20 s the mean error must be small (0.3 m: the
-  // model ignores roll from the plant's coupling; the paper reports 0.227 m for its MPC).
-  EXPECT_LT(r.mean_tracking_error, 0.3);
+  // A 1 m/s reference within the bounds, braking allowed (worlds/paper/track_spiral_feasible.yaml:
+  // eq. 55a's u'_min = 0 would forbid slowing down). The nominal model equals the plant, so the
+  // inversion is exact up to the zero-order hold: that world measures 0.003 m mean error after
+  // 20 s; 0.05 m leaves room for solver tolerance (the paper's MPC reports 0.227 m).
+  EXPECT_LT(r.mean_tracking_error, 0.05);
   EXPECT_LE(r.mpc["failures"], 0.05 * r.mpc["solves"]);
   std::cout << "mean error " << r.mean_tracking_error << " m, median " << r.mpc["solve_ms.median"]
             << " ms, failures " << r.mpc["failures"] << "\n";

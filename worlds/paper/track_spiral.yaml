@@ -10,4 +10,8 @@ mission:
   tracking_window_start: 20
   stop_at_goal: false
 expect:
-  max_tracking_error_m: 6.0   # >= 2.25 m by the speed bound; see README
+  # Floor: the fastest body velocity the bounds allow is the box corner |(1.55, 0.5, 0.5)| =
+  # 1.705 m/s (sway/heave tilted horizontal by roll/pitch), an in-phase circle of radius
+  # 1.705/0.2 = 8.52 m, >= 1.48 m error (2.25 m with surge alone). Measured 2.90 m (steady ~3.1 m:
+  # the 2 s horizon settles on a ~9 m circle lagging ~0.3 rad, never sees the catch-up).
+  max_tracking_error_m: 3.5

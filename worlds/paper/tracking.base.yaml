@@ -21,5 +21,9 @@ controller:
     input_max: [4.4, 0.436332313, 0.436332313, 0.05, 0.5235987756, 0.5235987756]
     state_min: [0, -0.5, -0.5, -0.3490658504, -0.5235987756, -0.5235987756, -.inf, -.inf, -.inf, -.inf, -1.396263402, -.inf]   # eq. 55b
     state_max: [1.55, 0.5, 0.5, 0.3490658504, 0.5235987756, 0.5235987756, .inf, .inf, .inf, .inf, 1.396263402, .inf]
+    # Not a paper parameter: the 12-state problem often needs more than the default 50 Ipopt
+    # iterations while the plan saturates the bounds (paper-exact spiral: 64/1000 solves hit 50,
+    # mean error 4.42 m; with 200: 0 failures, 2.90 m, lower p95 solve time).
+    ipopt: {max_iter: 200}
 noise: {measurement_variance: 1e-5}
 render: {camera: chase}
