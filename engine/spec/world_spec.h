@@ -154,7 +154,7 @@ struct CurrentSpec {
 struct EnvironmentSpec {
   double water_density = 1030.0;  // kg/m^3
   CurrentSpec current;
-  double seabed_depth = kInf;     // z of a flat seabed (NED, down positive); .inf = none
+  double seabed_depth = kInf;  // z of a flat seabed (NED, down positive); .inf = none
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -302,8 +302,8 @@ struct MissionSpec {
 // ---------------------------------------------------------------- controller
 
 struct ScheduleStep {
-  double t = 0.0;                // s, applies from t until the next step
-  Eigen::VectorXd inputs;        // one value per actuator input
+  double t = 0.0;          // s, applies from t until the next step
+  Eigen::VectorXd inputs;  // one value per actuator input
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -351,19 +351,19 @@ struct IpoptSpec {
 struct MpcSpec {
   // "tracking_6dof" (paper §3.1, eq. 20-37), "horizontal" (eq. 8-19, 38-42), "3d" (§4.4).
   std::string model = "horizontal";
-  int horizon = 15;  // p
+  int horizon = 15;   // p
   Eigen::VectorXd Q;  // state-error weights, one per model state (paper order)
   Eigen::VectorXd R;  // input weights
   Eigen::VectorXd S;  // input-change weights
   Eigen::VectorXd input_min, input_max;
   Eigen::VectorXd state_min, state_max;  // .inf / -.inf where unconstrained
   ObstacleSelectionSpec obstacle_selection;
-  double safety_margin = 0.3;       // m, added to the hull inflation
-  double slack_penalty = 1e3;       // exact L1 penalty on obstacle-constraint slack
+  double safety_margin = 0.3;  // m, added to the hull inflation
+  double slack_penalty = 1e3;  // exact L1 penalty on obstacle-constraint slack
   // Discrete-time CBF decay: h(x_{k+1}) >= (1 - cbf_gamma) h(x_k); 1 = the paper's plain
   // distance constraint (eq. 44), smaller values start avoiding earlier.
   double cbf_gamma = 1.0;
-  int hull_balls = 3;               // balls covering the hull capsule in obstacle constraints
+  int hull_balls = 3;  // balls covering the hull capsule in obstacle constraints
   IpoptSpec ipopt;
 
   template <class Archive>
@@ -387,15 +387,11 @@ struct MpcSpec {
 };
 
 struct GpSpec {
-  std::string model;           // trained model file (auvsim train-gp); empty = train in-run
+  std::string model;  // trained model file (auvsim train-gp); empty = train in-run
   int training_points = 600;
   int inducing_points = 100;
   int restarts = 3;
   double excitation_duration = 120.0;  // s of plant excitation when training in-run
-  bool online_update = false;
-  int online_window = 200;
-  int online_every = 50;
-  double variance_tightening_sigmas = 0.0;  // 0 = off
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -404,16 +400,12 @@ struct GpSpec {
     a->Visit("inducing_points", &inducing_points, check::InRange{1, 10000});
     a->Visit("restarts", &restarts, check::InRange{1, 100});
     a->Visit("excitation_duration", &excitation_duration, check::Positive{});
-    a->Visit("online_update", &online_update);
-    a->Visit("online_window", &online_window, check::InRange{10, 100000});
-    a->Visit("online_every", &online_every, check::InRange{1, 100000});
-    a->Visit("variance_tightening_sigmas", &variance_tightening_sigmas, check::NonNegative{});
   }
 };
 
 struct ControllerSpec {
-  std::string kind = "open_loop";  // "open_loop", "mpc", "gp_mpc"
-  double period = 0.1;             // T, s
+  std::string kind = "open_loop";      // "open_loop", "mpc", "gp_mpc"
+  double period = 0.1;                 // T, s
   std::vector<ScheduleStep> schedule;  // open_loop
   MpcSpec mpc;                         // mpc, gp_mpc
   GpSpec gp;                           // gp_mpc
@@ -431,8 +423,8 @@ struct ControllerSpec {
 // ---------------------------------------------------------------- physics, noise, outputs
 
 struct PhysicsSpec {
-  double rate = 200.0;         // physics substeps per second
-  double output_rate = 20.0;   // trajectory.csv rows per second (also every control step)
+  double rate = 200.0;        // physics substeps per second
+  double output_rate = 20.0;  // trajectory.csv rows per second (also every control step)
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -476,8 +468,8 @@ struct StateExpectationSpec {
 struct ExpectSpec {
   std::optional<int> collisions;
   std::optional<bool> goal_reached;
-  std::optional<double> max_tracking_error_m;   // bound on the windowed mean
-  std::optional<double> min_clearance_m;        // lower bound
+  std::optional<double> max_tracking_error_m;  // bound on the windowed mean
+  std::optional<double> min_clearance_m;       // lower bound
   std::optional<int> max_mpc_failures;
   std::vector<StateExpectationSpec> states;
 
@@ -497,7 +489,7 @@ struct RenderSpec {
   int width = 640;
   int height = 480;
   double fps = 30.0;
-  std::string camera = "chase";  // "chase", "top", "orbit", "fixed"
+  std::string camera = "chase";             // "chase", "top", "orbit", "fixed"
   Vec3 camera_position = Vec3(-10, 0, -5);  // "fixed": NED eye position
   Vec3 camera_target = Vec3::Zero();        // "fixed": NED look-at point
   bool frames = true;
@@ -522,8 +514,8 @@ struct RenderSpec {
 // ---------------------------------------------------------------- the world
 
 struct WorldSpec {
-  std::string name;                 // default: the file's stem
-  std::vector<std::string> include; // base files merged first (this file overrides them)
+  std::string name;                  // default: the file's stem
+  std::vector<std::string> include;  // base files merged first (this file overrides them)
   VehicleSpec vehicle;
   EnvironmentSpec environment;
   std::vector<ObstacleSpec> obstacles;
