@@ -29,14 +29,14 @@ struct ActiveConstraint {
 
 struct ControlRequest {
   double t = 0.0;
-  VehicleState measured;            // with measurement noise
-  Eigen::VectorXd applied;          // the actuator values now (after limits and rates)
+  VehicleState measured;    // with measurement noise
+  Eigen::VectorXd applied;  // the actuator values now (after limits and rates)
   const ObstacleStates* obstacles = nullptr;
 };
 
 struct ControlResult {
-  Eigen::VectorXd command;                   // one value per actuator input
-  std::vector<Vec3> predicted_positions;     // stage 0..p, empty for open loop
+  Eigen::VectorXd command;                // one value per actuator input
+  std::vector<Vec3> predicted_positions;  // stage 0..p, empty for open loop
   std::vector<ActiveConstraint> constraints;
 };
 

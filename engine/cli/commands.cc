@@ -50,7 +50,8 @@ RenderOptions RenderOptionsFrom(const CommandLine& cl) {
   options.frames = !cl.no_frames;
   options.video = !cl.no_video;
   options.plots = !cl.no_plots;
-  if (!cl.quiet) options.log = [](const std::string& line) { std::printf("render: %s\n", line.c_str()); };
+  if (!cl.quiet)
+    options.log = [](const std::string& line) { std::printf("render: %s\n", line.c_str()); };
   return options;
 }
 

@@ -11,7 +11,7 @@
 namespace auvsim {
 
 struct TriangleMesh {
-  std::string source;                       // file it was loaded from
+  std::string source;  // file it was loaded from
   std::vector<Vec3> vertices;
   std::vector<std::array<int, 3>> triangles;
 };

@@ -15,8 +15,8 @@ namespace auvsim {
 
 class Plant {
  public:
-  Plant(const VehicleSpec& vehicle, const EnvironmentSpec& environment,
-        const PhysicsSpec& physics, unsigned seed);
+  Plant(const VehicleSpec& vehicle, const EnvironmentSpec& environment, const PhysicsSpec& physics,
+        unsigned seed);
   ~Plant();
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;

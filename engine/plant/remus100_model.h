@@ -10,9 +10,9 @@
 namespace auvsim {
 
 struct ActuatorValues {
-  double thrust = 0.0;  // N
-  double rudder = 0.0;  // rad, + trailing edge to port
-  double stern = 0.0;   // rad, + trailing edge down
+  double thrust = 0.0;      // N
+  double rudder = 0.0;      // rad, + trailing edge to port
+  double stern = 0.0;       // rad, + trailing edge down
   Vec6 tau = Vec6::Zero();  // fully actuated generalized force at the CB
 };
 

@@ -3,17 +3,18 @@
 // This struct *is* the coefficient table: every field has its Appendix-B default, and a world
 // overrides any of them by name under `vehicle.coefficients`.
 // Names follow Prestero: Xuu multiplies u|u|, Yuudr multiplies u^2*delta_r, Xud is X_{u dot}, ...
-// Body origin at the centre of buoyancy; xg = yg = 0, xb = yb = zb = 0 (see remus100.md §1 pitfalls).
+// Body origin at the centre of buoyancy; xg = yg = 0, xb = yb = zb = 0 (see remus100.md §1
+// pitfalls).
 
 namespace auvsim {
 
 struct Remus100Coefficients {
   // Rigid body and hydrostatics.
-  double W = 299.0;     // weight, N
-  double B = 306.0;     // buoyancy, N (Table 2.3; Table A.1 prints 308)
-  double g = 9.81;      // gravity used to derive m = W / g, m/s^2
-  double zg = 0.0196;   // CG below CB, m
-  double Ixx = 0.177;   // kg m^2 about the CB
+  double W = 299.0;    // weight, N
+  double B = 306.0;    // buoyancy, N (Table 2.3; Table A.1 prints 308)
+  double g = 9.81;     // gravity used to derive m = W / g, m/s^2
+  double zg = 0.0196;  // CG below CB, m
+  double Ixx = 0.177;  // kg m^2 about the CB
   double Iyy = 3.45;
   double Izz = 3.45;
 

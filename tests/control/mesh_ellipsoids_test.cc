@@ -26,8 +26,7 @@ void AddBox(TriangleMesh* m, const Vec3& lo, const Vec3& hi) {
 
 // An L made of 20 unit cubes along x then 20 along y: strongly non-convex.
 TriangleMesh LShape() {
-  TriangleMesh m;
-  m.source = "L";
+  TriangleMesh m{.source = "L", .vertices = {}, .triangles = {}};
   for (int i = 0; i < 20; ++i) AddBox(&m, Vec3(i, 0, 0), Vec3(i + 1, 1, 1));
   for (int j = 1; j < 20; ++j) AddBox(&m, Vec3(0, j, 0), Vec3(1, j + 1, 1));
   return m;

@@ -34,8 +34,8 @@ std::string ReadAll(const fs::path& path) {
 }
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("auvsim_e2e_" + name + "_" +
-                                                    std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvsim_e2e_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -92,10 +92,12 @@ controller:
 TEST(CliEndToEnd, SameWorldAndSeedGiveBitIdenticalTrajectories) {
   const fs::path dir = TempDir("determinism");
   const fs::path world = WriteWorld(dir, "turn", kTurn);
-  ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "a", "--no-render", "--quiet"}, dir / "a.log"), 0);
-  ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "b", "--no-render", "--quiet"}, dir / "b.log"), 0);
+  ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "a", "--no-render", "--quiet"}, dir / "a.log"),
+            0);
+  ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "b", "--no-render", "--quiet"}, dir / "b.log"),
+            0);
   ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "c", "--no-render", "--quiet", "--seed", "4"},
-                dir / "c.log"),
+                      dir / "c.log"),
             0);
   const std::string a = ReadAll(dir / "a" / "trajectory.csv");
   EXPECT_GT(a.size(), 1000u);
@@ -103,8 +105,8 @@ TEST(CliEndToEnd, SameWorldAndSeedGiveBitIdenticalTrajectories) {
   EXPECT_NE(a, ReadAll(dir / "c" / "trajectory.csv"));
   // The resolved world repeats the run exactly.
   ASSERT_EQ(RunAuvsim({"run", dir / "a" / "world.resolved.yaml", "--out", dir / "d", "--no-render",
-                 "--quiet"},
-                dir / "d.log"),
+                       "--quiet"},
+                      dir / "d.log"),
             0);
   EXPECT_EQ(a, ReadAll(dir / "d" / "trajectory.csv"));
   fs::remove_all(dir);
@@ -119,8 +121,8 @@ TEST(CliEndToEnd, BadWorldExitsTwoAndWritesNothing) {
   EXPECT_THAT(ReadAll(dir / "log"), HasSubstr("bad.yaml:1:"));
   EXPECT_THAT(ReadAll(dir / "log"), HasSubstr("mission.duration"));
   EXPECT_EQ(RunAuvsim({"run", world, "--set", "mission.duration=5", "--out", out, "--no-render",
-                 "--quiet"},
-                dir / "log2"),
+                       "--quiet"},
+                      dir / "log2"),
             0);
   EXPECT_EQ(RunAuvsim({"check", world}, dir / "log3"), 2);
   EXPECT_EQ(RunAuvsim({"frobnicate"}, dir / "log4"), 2);
@@ -133,7 +135,8 @@ TEST(CliEndToEnd, FailedExpectationExitsOne) {
 expect:
   states: [{variable: u, stat: mean, from: 10, min: 3.0}]
 )");
-  EXPECT_EQ(RunAuvsim({"run", world, "--out", dir / "o", "--no-render", "--quiet"}, dir / "log"), 1);
+  EXPECT_EQ(RunAuvsim({"run", world, "--out", dir / "o", "--no-render", "--quiet"}, dir / "log"),
+            1);
   const auto metrics = nlohmann::json::parse(ReadAll(dir / "o" / "metrics.json"));
   EXPECT_FALSE(metrics["expectations"].begin().value()["ok"].get<bool>());
   EXPECT_THAT(ReadAll(dir / "o" / "run.log"), HasSubstr("expectation failed"));
@@ -145,9 +148,9 @@ TEST(CliEndToEnd, InterruptLeavesValidFilesMarkedIncomplete) {
   // Long enough that the signal lands mid-run (~1000x real time: minutes of sim per second).
   const fs::path world = WriteWorld(dir, "long", std::string(kTurn) + "\nphysics: {rate: 2000}\n");
   const fs::path out = dir / "o";
-  const pid_t pid = Spawn({"run", world, "--set", "mission.duration=100000", "--out", out,
-                           "--no-render", "--quiet"},
-                          dir / "log");
+  const pid_t pid = Spawn(
+      {"run", world, "--set", "mission.duration=100000", "--out", out, "--no-render", "--quiet"},
+      dir / "log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (!fs::exists(out / "world.resolved.yaml") && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -174,8 +177,8 @@ physics: {rate: 200}
 )");
   const fs::path out = dir / "o";
   EXPECT_EQ(RunAuvsim({"run", world, "--set", "vehicle.coefficients.Xuu=1.0e6", "--out", out,
-                 "--no-render", "--quiet"},
-                dir / "log"),
+                       "--no-render", "--quiet"},
+                      dir / "log"),
             3);
   const auto metrics = nlohmann::json::parse(ReadAll(out / "metrics.json"));
   EXPECT_FALSE(metrics["completed"].get<bool>());
@@ -191,7 +194,8 @@ TEST(CliEndToEnd, UnwritableOutputIsAClearErrorBeforeSimulating) {
   const fs::path dir = TempDir("unwritable");
   const fs::path world = WriteWorld(dir, "turn", kTurn);
   std::ofstream(dir / "file") << "x";
-  EXPECT_EQ(RunAuvsim({"run", world, "--out", dir / "file" / "sub", "--no-render"}, dir / "log"), 2);
+  EXPECT_EQ(RunAuvsim({"run", world, "--out", dir / "file" / "sub", "--no-render"}, dir / "log"),
+            2);
   EXPECT_THAT(ReadAll(dir / "log"), HasSubstr("cannot create output folder"));
   fs::remove_all(dir);
 }
