@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "control/models/euler_steps.h"
 #include "control/models/jet.h"
 #include "engine/spec/remus100_coefficients.h"
 
@@ -27,15 +28,7 @@ class Model3d {
 
   template <class S>
   void Step(const S* x, const S* in, S* xn) const {
-    S s[kNx];
-    for (int i = 0; i < kNx; ++i) s[i] = x[i];
-    const double h = period_ / substeps_;
-    for (int k = 0; k < substeps_; ++k) {
-      S d[kNx];
-      Rates(s, in, d);
-      for (int i = 0; i < kNx; ++i) s[i] = s[i] + h * d[i];
-    }
-    for (int i = 0; i < kNx; ++i) xn[i] = s[i];
+    EulerSteps<kNx>(*this, period_, substeps_, x, in, xn);
   }
 
   template <class S>
