@@ -15,6 +15,18 @@ namespace {
 
 using InputBuffer = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, GpModel::kMaxInputs, 1>;
 
+// The input in the GP's standardized coordinates; throws when its size is wrong.
+InputBuffer ScaledInput(const Eigen::Ref<const Eigen::VectorXd>& input,
+                        const Standardizer& scaling) {
+  if (input.size() != scaling.mean.size()) {
+    std::ostringstream problem;
+    problem << "prediction input has " << input.size() << " values, the model takes "
+            << scaling.mean.size();
+    throw GpError(problem.str());
+  }
+  return (input - scaling.mean).cwiseQuotient(scaling.scale);
+}
+
 void CheckNames(const std::vector<std::string>& names, const char* what) {
   for (const std::string& name : names) {
     const bool blank = name.empty() || std::any_of(name.begin(), name.end(), [](char c) {
@@ -79,13 +91,7 @@ void GpModel::PredictMean(const Eigen::Ref<const Eigen::VectorXd>& input, Eigen:
                           Eigen::MatrixXd* jacobian) const {
   const int d = input_dimension();
   const int m = output_dimension();
-  if (input.size() != d) {
-    std::ostringstream problem;
-    problem << "prediction input has " << input.size() << " values, the model takes " << d;
-    throw GpError(problem.str());
-  }
-  const InputBuffer scaled =
-      (input - data_.input_scaling.mean).cwiseQuotient(data_.input_scaling.scale);
+  const InputBuffer scaled = ScaledInput(input, data_.input_scaling);
   if (mean->size() != m) mean->resize(m);
   if (jacobian != nullptr && (jacobian->rows() != m || jacobian->cols() != d)) {
     jacobian->resize(m, d);
@@ -110,13 +116,7 @@ void GpModel::PredictMeanDerivatives(const Eigen::Ref<const Eigen::VectorXd>& in
                                      std::vector<Eigen::MatrixXd>* hessians) const {
   const int d = input_dimension();
   const int m = output_dimension();
-  if (input.size() != d) {
-    std::ostringstream problem;
-    problem << "prediction input has " << input.size() << " values, the model takes " << d;
-    throw GpError(problem.str());
-  }
-  const InputBuffer scaled =
-      (input - data_.input_scaling.mean).cwiseQuotient(data_.input_scaling.scale);
+  const InputBuffer scaled = ScaledInput(input, data_.input_scaling);
   if (mean->size() != m) mean->resize(m);
   if (jacobian->rows() != m || jacobian->cols() != d) jacobian->resize(m, d);
   hessians->resize(m);
@@ -137,14 +137,7 @@ void GpModel::PredictMeanDerivatives(const Eigen::Ref<const Eigen::VectorXd>& in
 
 Eigen::VectorXd GpModel::PredictVariance(const Eigen::Ref<const Eigen::VectorXd>& input,
                                          bool include_noise) const {
-  if (input.size() != input_dimension()) {
-    std::ostringstream problem;
-    problem << "prediction input has " << input.size() << " values, the model takes "
-            << input_dimension();
-    throw GpError(problem.str());
-  }
-  const Eigen::VectorXd scaled =
-      (input - data_.input_scaling.mean).cwiseQuotient(data_.input_scaling.scale);
+  const Eigen::VectorXd scaled = ScaledInput(input, data_.input_scaling);
   Eigen::VectorXd variance(output_dimension());
   for (int o = 0; o < output_dimension(); ++o) {
     double v = posteriors_[o].Variance(scaled);
