@@ -121,17 +121,19 @@ void GpModel::PredictMeanDerivatives(const Eigen::Ref<const Eigen::VectorXd>& in
   if (jacobian->rows() != m || jacobian->cols() != d) jacobian->resize(m, d);
   hessians->resize(m);
   InputBuffer gradient(d);
-  const Eigen::ArrayXd inverse_scale = data_.input_scaling.scale.cwiseInverse().array();
+  const InputBuffer inverse_scale = data_.input_scaling.scale.cwiseInverse();
   for (int o = 0; o < m; ++o) {
     Eigen::MatrixXd& hessian = (*hessians)[o];
     if (hessian.rows() != d || hessian.cols() != d) hessian.resize(d, d);
     const double output_scale = data_.output_scaling.scale(o);
     const double value = posteriors_[o].MeanGradientHessian(scaled, gradient, hessian);
     (*mean)(o) = data_.output_scaling.mean(o) + output_scale * value;
-    jacobian->row(o) = (output_scale * gradient.array() * inverse_scale).matrix().transpose();
-    hessian = (output_scale *
-               (inverse_scale.matrix() * inverse_scale.matrix().transpose()).cwiseProduct(hessian))
-                  .eval();
+    jacobian->row(o) = output_scale * gradient.cwiseProduct(inverse_scale).transpose();
+    // Back to caller units: H_rc * scale_out / (scale_r scale_c).
+    for (int c = 0; c < d; ++c) {
+      for (int r = 0; r < d; ++r)
+        hessian(r, c) *= output_scale * inverse_scale[r] * inverse_scale[c];
+    }
   }
 }
 

@@ -121,30 +121,35 @@ double GpPosterior::MeanGradientHessian(const Eigen::Ref<const Eigen::VectorXd>&
                                         Eigen::Ref<Eigen::VectorXd> gradient,
                                         Eigen::Ref<Eigen::MatrixXd> hessian) const {
   // k_i = sf^2 e_i, a_i = Lambda^-1 (x - z_i):  grad = -sum w_i k_i a_i,
-  // Hessian = sum w_i k_i (a_i a_i^T - Lambda^-1).
+  // Hessian = sum w_i k_i (a_i a_i^T - Lambda^-1) = A^T diag(w k) A - sum(w k) Lambda^-1, with
+  // the a_i as rows of A: one matrix product instead of M rank-one updates. The scratch is per
+  // thread and keeps its size, so repeated calls do not allocate.
   const Eigen::Index d = scaled_basis_.cols();
-  gradient.setZero();
-  hessian.setZero();
-  double mean = 0.0;
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 64, 1> a(d);
-  for (Eigen::Index i = 0; i < scaled_basis_.rows(); ++i) {
+  const Eigen::Index count = scaled_basis_.rows();
+  thread_local RowMajorMatrix differences, weighted;
+  thread_local Eigen::VectorXd terms;
+  differences.resize(count, d);
+  weighted.resize(count, d);
+  terms.resize(count);
+  double sum_terms = 0.0;  // summed in order, as Mean() does, so both give the same value
+  for (Eigen::Index i = 0; i < count; ++i) {
     const double* z = scaled_basis_.row(i).data();
+    double* a = differences.row(i).data();
     double squared = 0.0;
     for (Eigen::Index j = 0; j < d; ++j) {
       const double diff = x(j) * inverse_lengthscales_(j) - z[j];
       squared += diff * diff;
-      a(j) = diff * inverse_lengthscales_(j);
+      a[j] = diff * inverse_lengthscales_(j);
     }
-    const double term = weights_(i) * std::exp(-0.5 * squared);
-    mean += term;
-    gradient -= term * a;
-    hessian.noalias() += term * a * a.transpose();
+    terms(i) = weights_(i) * std::exp(-0.5 * squared);
+    sum_terms += terms(i);
   }
-  const double sum_terms = mean;
+  weighted.noalias() = terms.asDiagonal() * differences;
+  gradient.noalias() = -signal_variance_ * (differences.transpose() * terms);
+  hessian.noalias() = differences.transpose() * weighted;
   hessian.diagonal().array() -= sum_terms * inverse_lengthscales_.array().square();
-  gradient *= signal_variance_;
   hessian *= signal_variance_;
-  return signal_variance_ * mean;
+  return signal_variance_ * sum_terms;
 }
 
 Eigen::VectorXd GpPosterior::KernelVector(const Eigen::Ref<const Eigen::VectorXd>& x) const {
