@@ -36,6 +36,8 @@ struct ControlRequest {
 
 struct ControlResult {
   Eigen::VectorXd command;                // one value per actuator input
+  Eigen::VectorXd model_input;            // MPC: the prediction model's input behind `command`
+  bool solve_failed = false;              // MPC: no solution; `command` is the fallback
   std::vector<Vec3> predicted_positions;  // stage 0..p, empty for open loop
   std::vector<ActiveConstraint> constraints;
 };

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "control/gp/gp_error.h"
 #include "control/gp/gp_model_io.h"
+#include "control/gp/gp_residual_model.h"
 #include "control/gp/residual_training.h"
 #include "control/mpc/mpc_controller.h"
 #include "engine/world/world.h"
@@ -32,12 +35,18 @@ std::filesystem::path ResolveModelPath(const World& world, const std::string& pa
   return given;
 }
 
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
 // Median wall time of one posterior-mean evaluation with Jacobian and Hessians (what one NLP
 // stage costs on Jet2), over the model's training inputs.
 double MedianPredictMicroseconds(const GpModel& gp) {
   const Eigen::MatrixXd& inputs = gp.data().training_inputs;
   const int samples = static_cast<int>(std::min<Eigen::Index>(inputs.rows(), 200));
-  if (samples == 0) return 0.0;
   Eigen::VectorXd mean;
   Eigen::MatrixXd jacobian;
   std::vector<Eigen::MatrixXd> hessians;
@@ -48,16 +57,19 @@ double MedianPredictMicroseconds(const GpModel& gp) {
     gp.PredictMeanDerivatives(z, &mean, &jacobian, &hessians);
     micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
   }
-  std::nth_element(micros.begin(), micros.begin() + samples / 2, micros.end());
-  return micros[samples / 2];
+  return Median(std::move(micros));
 }
 
 class GpMpcController final : public Controller {
  public:
   GpMpcController(const World& world, ResidualGp residual)
       : residual_(std::move(residual)),
-        mpc_(MakeMpcController(world, residual_.model)),
+        slot_(std::make_shared<ResidualGpSlot>(ResidualGpSlot{residual_.model})),
+        mpc_(MakeMpcController(world, slot_)),
+        nominal_(MakeMpcController(world)),
+        online_(world.spec.controller.gp.online),
         predict_us_(MedianPredictMicroseconds(*residual_.model)) {
+    if (online_.window > 0) sampler_.emplace(world);
     log_.push_back(
         std::string("gp_mpc: residual GP ") +
         (residual_.loaded ? "loaded from " + world.spec.controller.gp.model : "trained in-run") +
@@ -65,7 +77,25 @@ class GpMpcController final : public Controller {
         " training points)");
   }
 
-  ControlResult Compute(const ControlRequest& request) override { return mpc_->Compute(request); }
+  ControlResult Compute(const ControlRequest& request) override {
+    if (sampler_) Observe(request);
+    ControlResult result = mpc_->Compute(request);
+    Drain(mpc_.get());
+    if (result.solve_failed) {
+      // The learned model can make the problem infeasible (e.g. a residual pushing a state past
+      // a bound no input can counter); the nominal MPC's solution is the safer fallback.
+      ControlResult nominal = nominal_->Compute(request);
+      Drain(nominal_.get());
+      if (!nominal.solve_failed) {
+        ++nominal_fallbacks_;
+        log_.push_back("t=" + std::to_string(request.t) +
+                       ": gp_mpc: GP-MPC solve failed, applying the nominal MPC's solution");
+        result = std::move(nominal);
+      }
+    }
+    if (sampler_) previous_ = Previous{request.measured, result.model_input};
+    return result;
+  }
 
   void ReportMetrics(std::map<std::string, std::map<std::string, double>>* metrics) const override {
     mpc_->ReportMetrics(metrics);
@@ -78,6 +108,7 @@ class GpMpcController final : public Controller {
     m["fit_ms"] = residual_.fit_ms;
     m["predict_us"] = predict_us_;
     m["loaded"] = residual_.loaded ? 1.0 : 0.0;
+    m["nominal_fallbacks"] = nominal_fallbacks_;
     for (std::size_t o = 0; o < data.hyperparameters.size(); ++o) {
       const SeArdHyperparameters& h = data.hyperparameters[o];
       const std::string prefix = "hyperparameters." + data.output_names[o] + ".";
@@ -87,19 +118,86 @@ class GpMpcController final : public Controller {
         m[prefix + "l." + data.input_names[j]] = h.lengthscales[j];
       }
     }
+    if (sampler_) {
+      m["online.updates"] = static_cast<double>(update_ms_.size());
+      m["online.failures"] = online_failures_;
+      m["online.update_ms_median"] = Median(update_ms_);
+      m["online.window_points"] = static_cast<double>(window_inputs_.size());
+    }
   }
 
   std::vector<std::string> DrainLog() override {
     std::vector<std::string> out;
     out.swap(log_);
-    for (std::string& line : mpc_->DrainLog()) out.push_back(std::move(line));
     return out;
   }
 
  private:
-  ResidualGp residual_;
+  void Drain(Controller* controller) {
+    for (std::string& line : controller->DrainLog()) log_.push_back(std::move(line));
+  }
+
+  struct Previous {
+    VehicleState measured;
+    Eigen::VectorXd model_input;
+  };
+
+  // Online update: the transition since the previous step joins the window; every
+  // online.every steps the posterior is rebuilt on the offline data plus the window with the
+  // offline hyperparameters, inducing points and scaling.
+  void Observe(const ControlRequest& request) {
+    if (previous_ && previous_->model_input.size() > 0) {
+      Eigen::VectorXd z, d;
+      sampler_->Sample(previous_->measured, previous_->model_input, request.measured, &z, &d);
+      if (z.allFinite() && d.allFinite()) {
+        window_inputs_.push_back(std::move(z));
+        window_outputs_.push_back(std::move(d));
+        if (static_cast<int>(window_inputs_.size()) > online_.window) {
+          window_inputs_.pop_front();
+          window_outputs_.pop_front();
+        }
+      }
+    }
+    if (++steps_ % online_.every == 0 && !window_inputs_.empty()) Rebuild(request.t);
+  }
+
+  void Rebuild(double t) {
+    const auto start = Clock::now();
+    GpModelData data = residual_.model->data();
+    const Eigen::Index offline = data.training_inputs.rows();
+    const auto extra = static_cast<Eigen::Index>(window_inputs_.size());
+    data.training_inputs.conservativeResize(offline + extra, Eigen::NoChange);
+    data.training_outputs.conservativeResize(offline + extra, Eigen::NoChange);
+    for (Eigen::Index i = 0; i < extra; ++i) {
+      data.training_inputs.row(offline + i) = window_inputs_[i].transpose();
+      data.training_outputs.row(offline + i) = window_outputs_[i].transpose();
+    }
+    try {
+      slot_->model = std::make_shared<const GpModel>(std::move(data));
+      update_ms_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    } catch (const GpError& e) {
+      ++online_failures_;
+      log_.push_back("t=" + std::to_string(t) +
+                     ": gp_mpc: online posterior update failed, keeping the previous GP (" +
+                     e.what() + ")");
+    }
+  }
+
+  ResidualGp residual_;  // the offline GP
+  std::shared_ptr<ResidualGpSlot> slot_;
   std::unique_ptr<Controller> mpc_;
+  // Solved only when the GP-MPC fails. Its warm start is then its own last solution, however
+  // old: a starting guess only, re-simulated from the measured state.
+  std::unique_ptr<Controller> nominal_;
+  int nominal_fallbacks_ = 0;
+  GpOnlineSpec online_;
   double predict_us_;
+  std::optional<ResidualSampler> sampler_;  // online update only
+  std::optional<Previous> previous_;
+  std::deque<Eigen::VectorXd> window_inputs_, window_outputs_;
+  long steps_ = 0;
+  std::vector<double> update_ms_;
+  int online_failures_ = 0;
   std::vector<std::string> log_;
 };
 

@@ -4,10 +4,13 @@
 // where E places GP output o on model state velocity_indices[o]. It has the static interface
 // MpcNlp<Model> expects (kNx, kNu, kActive, kPose, period(), templated Step), so the MPC runs it
 // unchanged on doubles, Jet1 and Jet2: the GP's analytic gradient and Hessian are pushed
-// through the jets by the chain rule. The GP inputs must be among Nominal::kActive (the NLP
-// takes second derivatives over those only); the constructor checks it.
+// through the jets by the chain rule. The model inputs join the nominal's nonlinear variables
+// (kActive), since the GP reads them (the tracking model's u' enter its step linearly); every
+// GP input must be among kActive (the NLP takes second derivatives over those only), which
+// the constructor checks.
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -19,30 +22,66 @@
 #include "control/models/jet.h"
 
 namespace auvsim {
+namespace gp_residual_detail {
+
+template <class Nominal>
+constexpr bool IsNominalActive(int index) {
+  return std::find(Nominal::kActive.begin(), Nominal::kActive.end(), index) !=
+         Nominal::kActive.end();
+}
+
+template <class Nominal>
+constexpr int ActiveWithInputsCount() {
+  int count = static_cast<int>(Nominal::kActive.size());
+  for (int i = Nominal::kNx; i < Nominal::kNx + Nominal::kNu; ++i) {
+    if (!IsNominalActive<Nominal>(i)) ++count;
+  }
+  return count;
+}
+
+// Nominal::kActive plus every model input, ascending.
+template <class Nominal>
+constexpr std::array<int, ActiveWithInputsCount<Nominal>()> ActiveWithInputs() {
+  std::array<int, ActiveWithInputsCount<Nominal>()> out{};
+  int n = 0;
+  for (int i = 0; i < Nominal::kNx + Nominal::kNu; ++i) {
+    if (IsNominalActive<Nominal>(i) || i >= Nominal::kNx) out[n++] = i;
+  }
+  return out;
+}
+
+}  // namespace gp_residual_detail
+
+// The residual GP a GP-MPC predicts with. The online update replaces `model` between solves
+// (same inputs, outputs and hyperparameters, a rebuilt posterior); every holder sees it.
+struct ResidualGpSlot {
+  std::shared_ptr<const GpModel> model;
+};
 
 template <class Nominal>
 class GpResidualModel {
  public:
   static constexpr int kNx = Nominal::kNx;
   static constexpr int kNu = Nominal::kNu;
-  static constexpr auto kActive = Nominal::kActive;
+  static constexpr auto kActive = gp_residual_detail::ActiveWithInputs<Nominal>();
   static constexpr auto kPose = Nominal::kPose;
 
   // `gp_inputs`: index into [x; u] (u at kNx + i) of each GP input, in the model's order;
   // `velocity_indices`: the state each GP output is added to.
-  GpResidualModel(Nominal nominal, std::shared_ptr<const GpModel> gp, std::vector<int> gp_inputs,
-                  std::vector<int> velocity_indices)
+  GpResidualModel(Nominal nominal, std::shared_ptr<const ResidualGpSlot> slot,
+                  std::vector<int> gp_inputs, std::vector<int> velocity_indices)
       : nominal_(std::move(nominal)),
-        gp_(std::move(gp)),
+        slot_(std::move(slot)),
         gp_inputs_(std::move(gp_inputs)),
         velocity_indices_(std::move(velocity_indices)) {
     std::ostringstream problem;
-    if (!gp_ || gp_->empty()) {
+    const GpModel* gp = slot_ ? slot_->model.get() : nullptr;
+    if (!gp || gp->empty()) {
       problem << "the GP residual model has no trained GP";
-    } else if (static_cast<int>(gp_inputs_.size()) != gp_->input_dimension() ||
-               static_cast<int>(velocity_indices_.size()) != gp_->output_dimension()) {
-      problem << "the GP takes " << gp_->input_dimension() << " inputs and gives "
-              << gp_->output_dimension() << " outputs, but " << gp_inputs_.size() << " inputs and "
+    } else if (static_cast<int>(gp_inputs_.size()) != gp->input_dimension() ||
+               static_cast<int>(velocity_indices_.size()) != gp->output_dimension()) {
+      problem << "the GP takes " << gp->input_dimension() << " inputs and gives "
+              << gp->output_dimension() << " outputs, but " << gp_inputs_.size() << " inputs and "
               << velocity_indices_.size() << " outputs are mapped";
     } else {
       for (int index : gp_inputs_) {
@@ -58,9 +97,16 @@ class GpResidualModel {
     }
     if (!problem.str().empty()) throw std::runtime_error(problem.str());
   }
+  // A fixed GP (no online update).
+  GpResidualModel(Nominal nominal, std::shared_ptr<const GpModel> gp, std::vector<int> gp_inputs,
+                  std::vector<int> velocity_indices)
+      : GpResidualModel(std::move(nominal),
+                        std::make_shared<const ResidualGpSlot>(ResidualGpSlot{std::move(gp)}),
+                        std::move(gp_inputs), std::move(velocity_indices)) {}
 
   double period() const { return nominal_.period(); }
-  const GpModel& gp() const { return *gp_; }
+  const GpModel& gp() const { return *slot_->model; }
+  const Nominal& nominal() const { return nominal_; }
 
   template <class S>
   void Step(const S* x, const S* u, S* xn) const {
@@ -79,14 +125,14 @@ class GpResidualModel {
  private:
   template <class V>
   void AddResidual(const double*, const V& values, double* xn) const {
-    gp_->PredictMean(values, &mean_, nullptr);
+    slot_->model->PredictMean(values, &mean_, nullptr);
     for (std::size_t o = 0; o < velocity_indices_.size(); ++o) {
       xn[velocity_indices_[o]] += mean_[static_cast<Eigen::Index>(o)];
     }
   }
   template <int N, class V>
   void AddResidual(const Jet1<N>* z, const V& values, Jet1<N>* xn) const {
-    gp_->PredictMean(values, &mean_, &jacobian_);
+    slot_->model->PredictMean(values, &mean_, &jacobian_);
     for (std::size_t o = 0; o < velocity_indices_.size(); ++o) {
       const auto row = static_cast<Eigen::Index>(o);
       Jet1<N> r(mean_[row]);
@@ -96,25 +142,25 @@ class GpResidualModel {
   }
   template <int N, class V>
   void AddResidual(const Jet2<N>* z, const V& values, Jet2<N>* xn) const {
-    gp_->PredictMeanDerivatives(values, &mean_, &jacobian_, &hessians_);
+    slot_->model->PredictMeanDerivatives(values, &mean_, &jacobian_, &hessians_);
     const Eigen::Index d = jacobian_.cols();
+    // Chain rule with G = [g_1 .. g_d] (N x d): g = G J^T, H = G H_gp G^T + sum_j J_j h_j.
+    Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, GpModel::kMaxInputs> G(N, d);
+    for (Eigen::Index j = 0; j < d; ++j) G.col(j) = z[j].g;
     for (std::size_t o = 0; o < velocity_indices_.size(); ++o) {
       const auto row = static_cast<Eigen::Index>(o);
-      // Chain rule: g = sum_j J_j g_j; H = sum_jk H_jk g_j g_k^T + sum_j J_j h_j.
       Jet2<N> r(mean_[row]);
+      r.g.noalias() = G * jacobian_.row(row).transpose();
+      r.h.noalias() = G * hessians_[o] * G.transpose();
       for (Eigen::Index j = 0; j < d; ++j) {
-        r.g += jacobian_(row, j) * z[j].g;
-        r.h += jacobian_(row, j) * z[j].h;
-        for (Eigen::Index k = 0; k < d; ++k) {
-          r.h.noalias() += hessians_[o](j, k) * z[j].g * z[k].g.transpose();
-        }
+        if (!z[j].h.isZero(0.0)) r.h += jacobian_(row, j) * z[j].h;
       }
       xn[velocity_indices_[o]] = xn[velocity_indices_[o]] + r;
     }
   }
 
   Nominal nominal_;
-  std::shared_ptr<const GpModel> gp_;
+  std::shared_ptr<const ResidualGpSlot> slot_;
   std::vector<int> gp_inputs_;
   std::vector<int> velocity_indices_;
   // Scratch for predictions (the NLP evaluates stages sequentially; one model per NLP).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <random>
 #include <stdexcept>
 
@@ -11,6 +12,8 @@
 #include "control/models/horizontal_model.h"
 #include "control/models/model_3d.h"
 #include "control/models/model_coefficients.h"
+#include "control/models/tracking_inversion.h"
+#include "control/models/tracking_model.h"
 #include "engine/plant/measurement_noise.h"
 #include "engine/plant/plant.h"
 #include "engine/world/world.h"
@@ -18,13 +21,14 @@
 namespace auvsim {
 namespace {
 
-// How one prediction model sees the plant: state extraction and nominal step.
-struct ModelAdapter {
-  ResidualLayout layout;
-  Eigen::VectorXd input_min, input_max;
-  std::function<Eigen::VectorXd(const VehicleState&)> state;
-  std::function<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&)> step;
+// What one excitation step commands: the plant command and the model input it stands for.
+struct Excitation {
+  Eigen::VectorXd command;
+  Eigen::VectorXd model_input;
 };
+
+// Called every period with the measured state; `draw` is true when a new random hold starts.
+using Exciter = std::function<Excitation(const VehicleState&, bool draw, std::mt19937*)>;
 
 // The actuator's limit, narrowed by the MPC's bound when the world gives one (as the MPC does).
 double Bound(const LimitSpec& actuator, const Eigen::VectorXd& mpc_bound, int i, bool lower) {
@@ -35,53 +39,97 @@ double Bound(const LimitSpec& actuator, const Eigen::VectorXd& mpc_bound, int i,
   return value;
 }
 
-ModelAdapter MakeAdapter(const World& world) {
-  const VehicleSpec& vehicle = world.spec.vehicle;
-  const MpcSpec& mpc = world.spec.controller.mpc;
-  if (vehicle.actuation.kind != "underactuated") {
-    throw std::runtime_error("GP residual training supports underactuated vehicles only");
-  }
-  const Remus100Coefficients coeffs =
-      DensityScaled(vehicle.coefficients, world.spec.environment.water_density);
-  const double period = world.spec.controller.period;
-  const ActuationSpec& a = vehicle.actuation;
-  ModelAdapter adapter;
-  adapter.layout = ResidualLayoutFor(mpc.model);
-  std::vector<LimitSpec> limits = {a.thrust, a.rudder};
-  if (mpc.model == "horizontal") {
-    const HorizontalModel model(coeffs, period);
-    adapter.state = [](const VehicleState& s) {
-      Eigen::VectorXd x(6);
-      x << s.nu[0], s.nu[1], s.nu[5], s.position.x(), s.position.y(), s.euler.z();
-      return x;
-    };
-    adapter.step = [model](const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
-      Eigen::VectorXd next(HorizontalModel::kNx);
-      model.Step(x.data(), u.data(), next.data());
-      return next;
-    };
-  } else if (mpc.model == "3d") {
-    const Model3d model(coeffs, period);
-    limits.push_back(a.stern);
-    adapter.state = [](const VehicleState& s) {
-      Eigen::VectorXd x(10);
-      x << s.nu[0], s.nu[1], s.nu[2], s.nu[4], s.nu[5], s.position, s.euler.y(), s.euler.z();
-      return x;
-    };
-    adapter.step = [model](const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
-      Eigen::VectorXd next(Model3d::kNx);
-      model.Step(x.data(), u.data(), next.data());
-      return next;
-    };
-  }
-  const int inputs = static_cast<int>(limits.size());
-  adapter.input_min.resize(inputs);
-  adapter.input_max.resize(inputs);
+template <class Model>
+ResidualSampler::NominalStep StepOf(const Model& model) {
+  return [model](const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+    Eigen::VectorXd next(Model::kNx);
+    model.Step(x.data(), u.data(), next.data());
+    return next;
+  };
+}
+
+double Uniform(double lo, double hi, std::mt19937* generator) {
+  return lo + SeededUniform(generator) * (hi - lo);
+}
+
+// Thrust, rudder (and stern) held at uniform random values within the bounds; the stern planes
+// hold the initial depth with DepthAutopilot (3-D: plus a random offset, half the range).
+Exciter UnderactuatedExciter(const World& world, int inputs) {
+  const WorldSpec& spec = world.spec;
+  const MpcSpec& mpc = spec.controller.mpc;
+  const ActuationSpec& a = spec.vehicle.actuation;
+  std::vector<LimitSpec> limits = {a.thrust, a.rudder, a.stern};
+  Eigen::VectorXd lo(inputs), hi(inputs);
   for (int i = 0; i < inputs; ++i) {
-    adapter.input_min[i] = Bound(limits[i], mpc.input_min, i, true);
-    adapter.input_max[i] = Bound(limits[i], mpc.input_max, i, false);
+    lo[i] = Bound(limits[i], mpc.input_min, i, true);
+    hi[i] = Bound(limits[i], mpc.input_max, i, false);
   }
-  return adapter;
+  const DepthAutopilot autopilot(spec.vehicle.initial.z, a.stern.min, a.stern.max);
+  auto held = std::make_shared<Eigen::VectorXd>(lo);
+  auto stern_offset = std::make_shared<double>(0.0);
+  return [=](const VehicleState& measured, bool draw, std::mt19937* generator) {
+    if (draw) {
+      for (int i = 0; i < inputs; ++i) (*held)[i] = Uniform(lo[i], hi[i], generator);
+      if (inputs == 3) *stern_offset = 0.5 * ((*held)[2] - 0.5 * (a.stern.min + a.stern.max));
+    }
+    Excitation out;
+    out.command.resize(3);
+    const double stern =
+        std::clamp(autopilot.SternPlane(measured) + *stern_offset, a.stern.min, a.stern.max);
+    out.command << (*held)[0], (*held)[1], stern;
+    // The model input is the command, as in the MPC (rate limits become part of the residual).
+    out.model_input = out.command.head(inputs);
+    return out;
+  };
+}
+
+// Tracking model: random velocity and attitude targets inside the MPC's state bounds (80 %
+// of each bounded range, the heading free), reached by saturated proportional acceleration
+// commands inside its input bounds, commanded through the same inversion as the MPC.
+Exciter TrackingExciter(const World& world) {
+  const MpcSpec& mpc = world.spec.controller.mpc;
+  constexpr double kVelocityGain = 1.0;  // 1/s
+  constexpr double kAttitudeGain = 0.5;  // 1/s
+  constexpr double kFill = 0.8;
+  auto target_range = [&](int i, double fallback) {
+    double lo = mpc.state_min.size() ? mpc.state_min[i] : -fallback;
+    double hi = mpc.state_max.size() ? mpc.state_max[i] : fallback;
+    lo = std::isfinite(lo) ? lo : -fallback;
+    hi = std::isfinite(hi) ? hi : fallback;
+    const double mid = 0.5 * (lo + hi), half = 0.5 * kFill * (hi - lo);
+    return std::pair<double, double>(mid - half, mid + half);
+  };
+  const Eigen::VectorXd lo = mpc.input_min, hi = mpc.input_max;
+  const auto inversion = std::make_shared<TrackingInversion>(world.spec);
+  // Targets: u v w r, then roll and pitch angles (p and q follow the attitude targets).
+  auto targets = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Zero(6));
+  return [=](const VehicleState& measured, bool draw, std::mt19937* generator) {
+    Eigen::VectorXd& target = *targets;
+    if (draw) {
+      const int indices[6] = {kU, kV, kW, kR, kPhi, kTheta};
+      const double fallback[6] = {1.5, 0.5, 0.5, 0.5, 0.3, 0.5};
+      for (int i = 0; i < 6; ++i) {
+        const auto [a, b] = target_range(indices[i], fallback[i]);
+        target[i] = Uniform(a, b, generator);
+      }
+    }
+    const Vec6& nu = measured.nu;
+    Vec6 wanted;
+    wanted << target[0], target[1], target[2], kAttitudeGain * (target[4] - measured.euler.x()),
+        kAttitudeGain * (target[5] - measured.euler.y()), target[3];
+    Vec6 accel = kVelocityGain * (wanted - nu);
+    accel = accel.cwiseMax(lo).cwiseMin(hi);
+    Excitation out;
+    out.command = inversion->Command(accel, measured);
+    out.model_input = accel;
+    return out;
+  };
+}
+
+Exciter MakeExciter(const World& world) {
+  const std::string& model = world.spec.controller.mpc.model;
+  if (model == "tracking_6dof") return TrackingExciter(world);
+  return UnderactuatedExciter(world, model == "3d" ? 3 : 2);
 }
 
 }  // namespace
@@ -100,11 +148,14 @@ ResidualLayout ResidualLayoutFor(const std::string& mpc_model) {
     layout.velocity_indices = {0, 1, 2, 3, 4};
     velocities = {"u", "v", "w", "q", "r"};
     inputs = {"thrust", "rudder", "stern"};
+  } else if (mpc_model == "tracking_6dof") {  // x = [nu eta], u = body accelerations u'
+    nx = TrackingModel::kNx;
+    layout.velocity_indices = {0, 1, 2, 3, 4, 5};
+    velocities = {"u", "v", "w", "p", "q", "r"};
+    inputs = {"udot", "vdot", "wdot", "pdot", "qdot", "rdot"};
   } else {
-    throw std::runtime_error(
-        "GP residual learning supports controller.mpc.model horizontal and "
-        "3d, not '" +
-        mpc_model + "'");
+    throw std::runtime_error("GP residual learning: unknown controller.mpc.model '" + mpc_model +
+                             "'");
   }
   layout.gp_inputs = layout.velocity_indices;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -116,12 +167,63 @@ ResidualLayout ResidualLayoutFor(const std::string& mpc_model) {
   return layout;
 }
 
+ResidualSampler::ResidualSampler(const World& world)
+    : layout_(ResidualLayoutFor(world.spec.controller.mpc.model)) {
+  const WorldSpec& spec = world.spec;
+  const std::string& model = spec.controller.mpc.model;
+  const bool fully = model == "tracking_6dof";
+  if (fully != (spec.vehicle.actuation.kind == "fully_actuated")) {
+    throw std::runtime_error("GP residual: controller.mpc.model " + model +
+                             " does not match vehicle.actuation.kind " +
+                             spec.vehicle.actuation.kind);
+  }
+  const Remus100Coefficients coeffs =
+      DensityScaled(NominalCoefficients(spec), spec.environment.water_density);
+  const double period = spec.controller.period;
+  if (model == "horizontal") {
+    state_ = [](const VehicleState& s) {
+      Eigen::VectorXd x(6);
+      x << s.nu[0], s.nu[1], s.nu[5], s.position.x(), s.position.y(), s.euler.z();
+      return x;
+    };
+    step_ = StepOf(HorizontalModel(coeffs, period));
+  } else if (model == "3d") {
+    state_ = [](const VehicleState& s) {
+      Eigen::VectorXd x(10);
+      x << s.nu[0], s.nu[1], s.nu[2], s.nu[4], s.nu[5], s.position, s.euler.y(), s.euler.z();
+      return x;
+    };
+    step_ = StepOf(Model3d(coeffs, period));
+  } else {
+    state_ = [](const VehicleState& s) { return Eigen::VectorXd(ToVec12(s)); };
+    step_ = StepOf(TrackingModel(period));
+  }
+}
+
+void ResidualSampler::Sample(const VehicleState& from, const Eigen::VectorXd& model_input,
+                             const VehicleState& to, Eigen::VectorXd* z, Eigen::VectorXd* d) const {
+  const Eigen::VectorXd x = state_(from);
+  const Eigen::VectorXd x_next = state_(to);
+  const Eigen::VectorXd nominal = step_(x, model_input);
+  const std::vector<int>& velocities = layout_.velocity_indices;
+  const auto nv = static_cast<Eigen::Index>(velocities.size());
+  z->resize(nv + model_input.size());
+  d->resize(nv);
+  for (Eigen::Index i = 0; i < nv; ++i) {
+    const int s = velocities[static_cast<std::size_t>(i)];
+    (*z)[i] = x[s];
+    (*d)[i] = x_next[s] - nominal[s];
+  }
+  z->tail(model_input.size()) = model_input;
+}
+
 ResidualDataSet CollectResidualData(const World& world, const GpSpec& gp,
                                     const ResidualExcitationOptions& excitation) {
   if (!(excitation.min_hold > 0.0 && excitation.max_hold >= excitation.min_hold)) {
     throw std::runtime_error("GP excitation hold times must satisfy 0 < min_hold <= max_hold");
   }
-  const ModelAdapter adapter = MakeAdapter(world);
+  const ResidualSampler sampler(world);
+  const Exciter excite = MakeExciter(world);
   const WorldSpec& spec = world.spec;
   const double period = spec.controller.period;
   const int substeps = std::max(1, static_cast<int>(std::lround(period * spec.physics.rate)));
@@ -130,48 +232,24 @@ ResidualDataSet CollectResidualData(const World& world, const GpSpec& gp,
 
   Plant plant(spec.vehicle, spec.environment, spec.physics, spec.noise.seed + excitation.seed);
   MeasurementNoise noise(spec.noise.measurement_variance, spec.noise.seed + excitation.seed + 1);
-  const ActuationSpec& a = spec.vehicle.actuation;
-  const DepthAutopilot autopilot(spec.vehicle.initial.z, a.stern.min, a.stern.max);
   std::mt19937 generator(excitation.seed);
 
-  const int nu = static_cast<int>(adapter.input_min.size());
-  const std::vector<int>& velocity_indices = adapter.layout.velocity_indices;
-  const int nv = static_cast<int>(velocity_indices.size());
-  Eigen::VectorXd input = adapter.input_min;
   double hold_until = -1.0;
-  double stern_offset = 0.0;
   std::vector<Eigen::VectorXd> rows_in, rows_out;
   VehicleState measured = noise.Apply(plant.State());
   for (int k = 0; k < steps; ++k) {
     const double t = k * period;
-    if (t >= hold_until) {
-      for (int i = 0; i < nu; ++i) {
-        input[i] = adapter.input_min[i] +
-                   SeededUniform(&generator) * (adapter.input_max[i] - adapter.input_min[i]);
-      }
-      if (nu == 3) stern_offset = 0.5 * (input[2] - 0.5 * (a.stern.min + a.stern.max));
+    const bool draw = t >= hold_until;
+    const Excitation e = excite(measured, draw, &generator);
+    if (draw) {
       hold_until = t + excitation.min_hold +
                    SeededUniform(&generator) * (excitation.max_hold - excitation.min_hold);
     }
-    Eigen::VectorXd command(3);
-    const double stern =
-        std::clamp(autopilot.SternPlane(measured) + stern_offset, a.stern.min, a.stern.max);
-    command << input[0], input[1], stern;
-    plant.SetCommand(command);
-    // The model input is the command, as in the MPC (rate limits become part of the residual).
-    const Eigen::VectorXd model_input = command.head(nu);
-    const Eigen::VectorXd x = adapter.state(measured);
+    plant.SetCommand(e.command);
     plant.Advance(substeps);
     const VehicleState next_measured = noise.Apply(plant.State());
-    const Eigen::VectorXd x_next = adapter.state(next_measured);
-    const Eigen::VectorXd nominal = adapter.step(x, model_input);
-    Eigen::VectorXd z(nv + nu), d(nv);
-    for (int i = 0; i < nv; ++i) {
-      const int s = velocity_indices[i];
-      z[i] = x[s];
-      d[i] = x_next[s] - nominal[s];
-    }
-    z.tail(nu) = model_input;
+    Eigen::VectorXd z, d;
+    sampler.Sample(measured, e.model_input, next_measured, &z, &d);
     rows_in.push_back(z);
     rows_out.push_back(d);
     measured = next_measured;
@@ -180,14 +258,14 @@ ResidualDataSet CollectResidualData(const World& world, const GpSpec& gp,
   const int n = static_cast<int>(rows_in.size());
   const int keep = std::min(n, gp.training_points);
   ResidualDataSet data;
-  data.inputs.resize(keep, nv + nu);
-  data.residuals.resize(keep, nv);
+  data.inputs.resize(keep, rows_in.front().size());
+  data.residuals.resize(keep, rows_out.front().size());
   for (int i = 0; i < keep; ++i) {
     const int source = static_cast<int>((static_cast<long>(i) * n) / keep);  // evenly spaced
     data.inputs.row(i) = rows_in[source].transpose();
     data.residuals.row(i) = rows_out[source].transpose();
   }
-  data.layout = adapter.layout;
+  data.layout = sampler.layout();
   return data;
 }
 

@@ -6,16 +6,22 @@
 // with GP inputs z = (body velocities of the model state, model inputs). The MPC then predicts
 // x_{k+1} = f_nom(x_k, u_k) + [mu_GP(z_k); 0] (eq. 54, mean only).
 //
-// Supported prediction models: "horizontal" (x = [u v r x y psi], inputs [T, delta_r]; the
-// stern planes hold the initial depth with DepthAutopilot as the MPC does) and "3d"
-// (x = [u v w q r x y z theta psi], inputs [T, delta_r, delta_s]; the stern excitation is a
-// random offset on top of the depth autopilot so the vehicle stays near its depth).
+// Prediction models: "horizontal" (x = [u v r x y psi], inputs [T, delta_r]; the stern planes
+// hold the initial depth with DepthAutopilot as the MPC does), "3d" (x = [u v w q r x y z
+// theta psi], inputs [T, delta_r, delta_s]; the stern excitation is a random offset on top of
+// the depth autopilot so the vehicle stays near its depth) and "tracking_6dof" (x = [nu eta],
+// inputs u' = body accelerations reaching the plant through TrackingInversion; random velocity
+// and attitude targets inside the state bounds). The nominal step uses the controller's
+// coefficients (controller.mpc.nominal_coefficients, else the plant's).
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "control/gp/gp_model.h"
+#include "engine/common/types.h"
 #include "engine/spec/world_spec.h"
 
 namespace auvsim {
@@ -28,8 +34,29 @@ struct ResidualLayout {
   std::vector<int> gp_inputs;         // index into [x; u] (u at nx + i) of each GP input
   std::vector<std::string> input_names, output_names;
 };
-// Throws std::runtime_error for a model without residual support (tracking_6dof).
+// Throws std::runtime_error for an unknown model.
 ResidualLayout ResidualLayoutFor(const std::string& mpc_model);
+
+// One observed transition as a residual sample, exactly as training data are made: GP input
+// z = (model-state velocities, model input) and d = observed next velocities minus the nominal
+// step. Also what the online update samples from the run.
+class ResidualSampler {
+ public:
+  using StateOf = std::function<Eigen::VectorXd(const VehicleState&)>;
+  using NominalStep =
+      std::function<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
+  // For the world's controller.mpc.model with the controller's coefficients. Throws
+  // std::runtime_error for an unknown model or one that does not fit the actuation.
+  explicit ResidualSampler(const World& world);
+  const ResidualLayout& layout() const { return layout_; }
+  void Sample(const VehicleState& from, const Eigen::VectorXd& model_input, const VehicleState& to,
+              Eigen::VectorXd* z, Eigen::VectorXd* d) const;
+
+ private:
+  ResidualLayout layout_;
+  StateOf state_;
+  NominalStep step_;
+};
 
 struct ResidualDataSet {
   Eigen::MatrixXd inputs;     // n x (velocities + model inputs)

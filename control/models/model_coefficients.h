@@ -4,9 +4,14 @@
 // (as in the plant, engine/plant/remus100_model.h).
 
 #include "engine/spec/remus100_coefficients.h"
+#include "engine/spec/world_spec.h"
 
 namespace auvsim {
 
 Remus100Coefficients DensityScaled(const Remus100Coefficients& c, double water_density);
+
+// The coefficients the controller's models use (controller.mpc.nominal_coefficients, else the
+// plant's vehicle.coefficients), before density scaling.
+const Remus100Coefficients& NominalCoefficients(const WorldSpec& spec);
 
 }  // namespace auvsim

@@ -8,10 +8,12 @@
 
 #include "control/depth_autopilot.h"
 #include "control/gp/gp_residual_model.h"
+#include "control/gp/plan_uncertainty.h"
 #include "control/gp/residual_training.h"
 #include "control/models/horizontal_model.h"
 #include "control/models/model_3d.h"
 #include "control/models/model_coefficients.h"
+#include "control/models/tracking_inversion.h"
 #include "control/models/tracking_model.h"
 #include "control/mpc/mpc_nlp_impl.h"
 #include "control/mpc/mpc_solver.h"
@@ -19,7 +21,6 @@
 #include "control/obstacles/inflation.h"
 #include "control/obstacles/mesh_constraints.h"
 #include "control/obstacles/selection.h"
-#include "engine/plant/remus100_model.h"
 #include "engine/world/world.h"
 
 namespace auvsim {
@@ -50,7 +51,7 @@ void RequireSize(const Eigen::VectorXd& v, int n, const std::string& key) {
 // The NLP over `nominal`, or, given a residual GP (GP-MPC), over nominal + GP mean (eq. 54)
 // with the residual layout training uses for this model.
 template <class Model>
-MpcNlpBase* NewMpcNlp(const Model& nominal, const std::shared_ptr<const GpModel>& residual,
+MpcNlpBase* NewMpcNlp(const Model& nominal, const std::shared_ptr<const ResidualGpSlot>& residual,
                       const std::string& model_name, const MpcConfig& config) {
   if (!residual) return new MpcNlp<Model>(nominal, config);
   const ResidualLayout layout = ResidualLayoutFor(model_name);
@@ -60,7 +61,7 @@ MpcNlpBase* NewMpcNlp(const Model& nominal, const std::shared_ptr<const GpModel>
 
 class MpcController final : public Controller {
  public:
-  MpcController(const World& world, std::shared_ptr<const GpModel> residual);
+  MpcController(const World& world, std::shared_ptr<const ResidualGpSlot> residual);
   ControlResult Compute(const ControlRequest& request) override;
   void ReportMetrics(std::map<std::string, std::map<std::string, double>>* metrics) const override;
   std::vector<std::string> DrainLog() override {
@@ -74,6 +75,8 @@ class MpcController final : public Controller {
   void FillReference(double t, const VehicleState& s, double yaw, MpcParameters* par) const;
   void FillObstacles(const ControlRequest& request, MpcParameters* par,
                      std::vector<ActiveConstraint>* active);
+  // Cautious constraints: per-stage obstacle growth from the GP variance along the stored plan.
+  std::vector<double> ObstacleGrowth() const;
   Eigen::VectorXd Command(const Eigen::VectorXd& input, const VehicleState& s) const;
   Vec3 PositionOf(const Eigen::VectorXd& x, const VehicleState& s) const;
 
@@ -82,8 +85,12 @@ class MpcController final : public Controller {
   MpcConfig config_;
   double period_;
   std::unique_ptr<MpcSolver> solver_;
-  std::optional<Remus100Model> plant_model_;  // tracking: dynamic inversion
-  std::optional<DepthAutopilot> autopilot_;   // horizontal: stern planes
+  std::optional<TrackingInversion> inversion_;      // tracking: u' -> tau
+  std::shared_ptr<const ResidualGpSlot> residual_;  // GP-MPC only
+  std::optional<ResidualLayout> layout_;            // GP-MPC only
+  double tightening_sigmas_ = 0.0;
+  double max_tightening_ = 0.0;              // m, largest obstacle growth applied
+  std::optional<DepthAutopilot> autopilot_;  // horizontal: stern planes
   ObstacleSelector selector_;
   HullCover cover_;
   std::vector<PreparedObstacle> obstacles_;
@@ -100,9 +107,10 @@ class MpcController final : public Controller {
   std::vector<std::string> log_;
 };
 
-MpcController::MpcController(const World& world, std::shared_ptr<const GpModel> residual)
+MpcController::MpcController(const World& world, std::shared_ptr<const ResidualGpSlot> residual)
     : world_(world),
       period_(world.spec.controller.period),
+      residual_(std::move(residual)),
       selector_(world.spec.controller.mpc.obstacle_selection) {
   const MpcSpec& mpc = world.spec.controller.mpc;
   const VehicleSpec& vehicle = world.spec.vehicle;
@@ -124,8 +132,8 @@ MpcController::MpcController(const World& world, std::shared_ptr<const GpModel> 
                              " needs vehicle.actuation.kind underactuated");
   }
   const MpcModelDims dims = MpcDims(mpc.model);
-  const Remus100Coefficients coeffs =
-      DensityScaled(vehicle.coefficients, world.spec.environment.water_density);
+  const Remus100Coefficients& nominal = NominalCoefficients(world.spec);
+  const Remus100Coefficients coeffs = DensityScaled(nominal, world.spec.environment.water_density);
 
   config_.horizon = mpc.horizon;
   config_.Q = mpc.Q;
@@ -212,26 +220,56 @@ MpcController::MpcController(const World& world, std::shared_ptr<const GpModel> 
   Ipopt::SmartPtr<MpcNlpBase> nlp;
   switch (kind_) {
     case ModelKind::kTracking:
-      if (residual) {
-        throw std::runtime_error("GP-MPC: the tracking_6dof model has no GP residual support");
-      }
-      nlp = new MpcNlp<TrackingModel>(TrackingModel(period_), config_);
-      plant_model_.emplace(vehicle.coefficients, world.spec.environment.water_density,
-                           vehicle.actuation.propeller_torque);
+      nlp = NewMpcNlp(TrackingModel(period_), residual_, mpc.model, config_);
+      inversion_.emplace(world.spec);
       break;
     case ModelKind::kHorizontal: {
-      nlp = NewMpcNlp(HorizontalModel(coeffs, period_), residual, mpc.model, config_);
+      nlp = NewMpcNlp(HorizontalModel(coeffs, period_), residual_, mpc.model, config_);
       const double depth =
           world.spec.mission.goal ? world.spec.mission.goal->position.z() : vehicle.initial.z;
       autopilot_.emplace(depth, vehicle.actuation.stern.min, vehicle.actuation.stern.max);
       break;
     }
     case ModelKind::k3d:
-      nlp = NewMpcNlp(Model3d(coeffs, period_), residual, mpc.model, config_);
+      nlp = NewMpcNlp(Model3d(coeffs, period_), residual_, mpc.model, config_);
       break;
   }
   solver_ = std::make_unique<MpcSolver>(nlp, mpc.ipopt);
   last_input_ = Eigen::VectorXd::Zero(dims.inputs);
+  if (residual_) {
+    layout_ = ResidualLayoutFor(mpc.model);
+    tightening_sigmas_ = world.spec.controller.gp.tightening_sigmas;
+  }
+}
+
+std::vector<double> MpcController::ObstacleGrowth() const {
+  const int p = config_.horizon;
+  std::vector<double> growth(p + 1, 0.0);
+  const MpcNlpBase& nlp = solver_->nlp();
+  if (tightening_sigmas_ <= 0.0 || !nlp.HasSolution()) return growth;
+  std::vector<PlanStage> stages(p);
+  for (int k = 0; k < p; ++k) {
+    PlanStage& stage = stages[k];
+    stage.x = nlp.SolutionState(k + steps_since_solution_);
+    stage.u = nlp.SolutionInput(k + steps_since_solution_);
+    stage.A = nlp.StateJacobian(stage.x, stage.u);
+  }
+  std::vector<int> position;
+  switch (kind_) {
+    case ModelKind::kTracking:
+      position = {6, 7, 8};
+      break;
+    case ModelKind::kHorizontal:
+      position = {3, 4};
+      break;
+    case ModelKind::k3d:
+      position = {5, 6, 7};
+      break;
+  }
+  const std::vector<double> std_m =
+      PositionStdAlongPlan(stages, *residual_->model, *layout_, position);
+  for (int k = 0; k <= p; ++k) growth[k] = tightening_sigmas_ * std_m[k];
+  return growth;
 }
 
 Eigen::VectorXd MpcController::ModelState(const VehicleState& s, double yaw) const {
@@ -303,6 +341,8 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
   par->slot_ids.assign(slots, -1);
   if (slots == 0) return;
   const VehicleState& s = request.measured;
+  const std::vector<double> growth = ObstacleGrowth();
+  max_tightening_ = std::max(max_tightening_, *std::max_element(growth.begin(), growth.end()));
 
   // Current centres and velocities (the run loop's obstacle states, else the static spec).
   std::vector<Vec3> centers(obstacles_.size()), velocities(obstacles_.size(), Vec3::Zero());
@@ -358,7 +398,7 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
       StageObstacle& so = par->obstacles[k][j];
       so.enabled = true;
       so.planar = o.planar;
-      so.radii = o.radii;
+      so.radii = o.radii.array() + growth[k];
       so.center = predicted_center(id, trigger_stage, k);
     }
     ActiveConstraint ac;
@@ -388,7 +428,7 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
       StageObstacle& so = par->obstacles[k][j];
       so.enabled = true;
       so.planar = planar;
-      so.radii = piece.radii;
+      so.radii = piece.radii.array() + growth[k];
       so.center = predicted_center(id, mesh_trigger[id], k) + piece.offset;
     }
     ActiveConstraint ac;
@@ -412,17 +452,11 @@ Vec3 MpcController::PositionOf(const Eigen::VectorXd& x, const VehicleState& s) 
 }
 
 Eigen::VectorXd MpcController::Command(const Eigen::VectorXd& input, const VehicleState& s) const {
-  const ActuationSpec& a = world_.spec.vehicle.actuation;
   Eigen::VectorXd cmd;
   switch (kind_) {
-    case ModelKind::kTracking: {
-      const ActuatorValues none;
-      const Vec6 accel = input.head<6>();
-      const Vec6 tau = plant_model_->MassMatrix() * accel -
-                       plant_model_->Forces(s.nu, s.euler, Vec3::Zero(), none);
-      cmd = tau.cwiseMax(a.tau_min).cwiseMin(a.tau_max);
+    case ModelKind::kTracking:
+      cmd = inversion_->Command(input.head<6>(), s);
       break;
-    }
     case ModelKind::kHorizontal:
       cmd.resize(3);
       cmd << input[0], input[1], autopilot_->SternPlane(s);
@@ -456,10 +490,12 @@ ControlResult MpcController::Compute(const ControlRequest& request) {
     log_.push_back("t=" + std::to_string(request.t) +
                    ": mpc: measured state is not finite, solve skipped");
     stats_.AddFailure();
+    result.solve_failed = true;
   } else {
     const SolveOutcome out = solver_->Solve(par, steps_since_solution_);
     const bool ok = (out.ok || out.inexact) && solver_->nlp().SolutionInput(0).allFinite();
     stats_.Add(out.wall_ms, out.iterations, ok);
+    result.solve_failed = !ok;
     if (ok && out.inexact) {
       ++inexact_;
       log_.push_back("t=" + std::to_string(request.t) + ": mpc solve stopped (" + out.status +
@@ -497,6 +533,7 @@ ControlResult MpcController::Compute(const ControlRequest& request) {
   steps_since_solution_ += 1;
   last_input_ = input;
   result.command = Command(input, s);
+  result.model_input = input;
   if (solver_->nlp().HasSolution()) {
     for (int k = 0; k <= config_.horizon; ++k) {
       result.predicted_positions.push_back(
@@ -517,6 +554,7 @@ void MpcController::ReportMetrics(
   m["iterations_median"] = stats_.IterationsMedian();
   m["max_slack"] = max_slack_;
   m["inexact"] = inexact_;
+  if (tightening_sigmas_ > 0.0) m["tightening_max_m"] = max_tightening_;
 }
 
 }  // namespace
@@ -526,7 +564,7 @@ std::unique_ptr<Controller> MakeMpcController(const World& world) {
 }
 
 std::unique_ptr<Controller> MakeMpcController(const World& world,
-                                              std::shared_ptr<const GpModel> residual) {
+                                              std::shared_ptr<const ResidualGpSlot> residual) {
   return std::make_unique<MpcController>(world, std::move(residual));
 }
 

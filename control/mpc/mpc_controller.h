@@ -16,15 +16,18 @@
 namespace auvsim {
 
 struct World;
-class GpModel;
+struct ResidualGpSlot;
 
 // Throws std::runtime_error when the world cannot be controlled this way (wrong actuation kind,
 // wrongly sized weights or bounds).
 std::unique_ptr<Controller> MakeMpcController(const World& world);
 // GP-MPC: the same controller predicting with nominal + `residual` GP mean (eq. 54, exact
-// derivatives through the mean); `residual` must follow ResidualLayoutFor(controller.mpc.model).
-// Throws std::runtime_error for tracking_6dof or a GP of the wrong size.
+// derivatives through the mean); the GP must follow ResidualLayoutFor(controller.mpc.model).
+// It reads the slot's current GP at every solve (online updates replace it between solves).
+// With controller.gp.tightening_sigmas > 0 the obstacle constraints are tightened by the GP
+// variance propagated along the stored plan (control/gp/plan_uncertainty.h).
+// Throws std::runtime_error for a GP of the wrong size.
 std::unique_ptr<Controller> MakeMpcController(const World& world,
-                                              std::shared_ptr<const GpModel> residual);
+                                              std::shared_ptr<const ResidualGpSlot> residual);
 
 }  // namespace auvsim

@@ -37,6 +37,9 @@ class MpcNlpBase : public Ipopt::TNLP {
   virtual Eigen::VectorXd SolutionInput(int k) const = 0;
   virtual Eigen::VectorXd SolutionState(int k) const = 0;
   virtual double MaxSlack() const = 0;
+  // d f(x, u) / d x of the prediction model (nx x nx), e.g. for covariance propagation.
+  virtual Eigen::MatrixXd StateJacobian(const Eigen::VectorXd& x,
+                                        const Eigen::VectorXd& u) const = 0;
   virtual void ForgetSolution() = 0;
 };
 

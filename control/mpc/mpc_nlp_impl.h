@@ -80,6 +80,10 @@ class MpcNlp final : public MpcNlpBase {
     return s;
   }
 
+  Eigen::MatrixXd StateJacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override {
+    return StepJacobian(x.data(), u.data()).template leftCols<kNx>();
+  }
+
   bool PrepareStart(int steps) override {
     if (has_solution_ && steps >= 1) {
       ShiftFromSolution(steps);

@@ -17,10 +17,7 @@ int TrainGpCommand(const CommandLine& cl) {
   const WorldSpec& spec = world.spec;
   // Configuration mistakes are input errors; failures while fitting propagate as internal.
   try {
-    ResidualLayoutFor(spec.controller.mpc.model);
-    if (spec.vehicle.actuation.kind != "underactuated") {
-      throw std::runtime_error("GP residual training needs vehicle.actuation.kind underactuated");
-    }
+    const ResidualSampler check_model_and_actuation(world);
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "error: train-gp: %s\n", e.what());
     return kExitBadInput;

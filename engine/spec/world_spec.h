@@ -365,6 +365,10 @@ struct MpcSpec {
   double cbf_gamma = 1.0;
   int hull_balls = 3;  // balls covering the hull capsule in obstacle constraints
   IpoptSpec ipopt;
+  // What the controller believes the vehicle is (its prediction models, the tracking model's
+  // dynamic inversion, the nominal step GP residual training learns against): Prestero's
+  // table with these overrides. Absent: vehicle.coefficients, a model that matches the plant.
+  std::optional<Remus100Coefficients> nominal_coefficients;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -383,6 +387,20 @@ struct MpcSpec {
     a->Visit("cbf_gamma", &cbf_gamma, check::InRange{1e-3, 1.0});
     a->Visit("hull_balls", &hull_balls, check::InRange{1, 16});
     a->Visit("ipopt", &ipopt);
+    a->Visit("nominal_coefficients", &nominal_coefficients);
+  }
+};
+
+// Online GP update: the transitions the vehicle sees join the training data in a sliding
+// window, and the posterior (not the hyperparameters) is rebuilt every `every` control steps.
+struct GpOnlineSpec {
+  int window = 0;  // most recent transitions kept; 0 = no online update
+  int every = 50;  // control steps between posterior rebuilds
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("window", &window, check::InRange{0, 100000});
+    a->Visit("every", &every, check::InRange{1, 100000});
   }
 };
 
@@ -392,6 +410,11 @@ struct GpSpec {
   int inducing_points = 100;
   int restarts = 3;
   double excitation_duration = 120.0;  // s of plant excitation when training in-run
+  GpOnlineSpec online;
+  // Cautious obstacle constraints: the GP variance is propagated along the previous plan
+  // (linearized) and every obstacle is grown by this many standard deviations of the predicted
+  // position at each stage. 0 = the plain mean-based constraints of the paper.
+  double tightening_sigmas = 0.0;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -400,6 +423,8 @@ struct GpSpec {
     a->Visit("inducing_points", &inducing_points, check::InRange{1, 10000});
     a->Visit("restarts", &restarts, check::InRange{1, 100});
     a->Visit("excitation_duration", &excitation_duration, check::Positive{});
+    a->Visit("online", &online);
+    a->Visit("tightening_sigmas", &tightening_sigmas, check::InRange{0.0, 10.0});
   }
 };
 

@@ -208,5 +208,149 @@ TEST(GpMpcControllerTest, LoadsAModelFileAndRejectsUnusableOnes) {
   std::filesystem::remove_all(dir);
 }
 
+// Closed loop on the world's plant for `steps` control periods (no measurement noise).
+std::map<std::string, std::map<std::string, double>> RunClosedLoop(
+    const World& world, int steps, std::vector<ControlResult>* results = nullptr) {
+  std::unique_ptr<Controller> controller = MakeController(world);
+  Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
+  const int substeps =
+      static_cast<int>(std::lround(world.spec.controller.period * world.spec.physics.rate));
+  ControlRequest request;
+  request.applied = Eigen::VectorXd::Zero(world.NumInputs());
+  for (int k = 0; k < steps; ++k) {
+    request.t = k * world.spec.controller.period;
+    request.measured = plant.State();
+    ControlResult result = controller->Compute(request);
+    EXPECT_TRUE(result.command.allFinite()) << "step " << k;
+    plant.SetCommand(result.command);
+    plant.Advance(substeps);
+    request.applied = result.command;
+    if (results) results->push_back(std::move(result));
+  }
+  std::map<std::string, std::map<std::string, double>> metrics;
+  controller->ReportMetrics(&metrics);
+  return metrics;
+}
+
+// The online update rebuilds the posterior on schedule from the run's own transitions.
+TEST(GpMpcControllerTest, OnlineUpdateRebuildsThePosteriorEveryNSteps) {
+  std::vector<std::string> overrides = kSmallGp;
+  overrides.push_back("controller.gp.online.window=15");
+  overrides.push_back("controller.gp.online.every=10");
+  const World world = LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", overrides);
+  auto metrics = RunClosedLoop(world, 30);
+  EXPECT_EQ(metrics["gp"]["online.updates"], 3);  // at steps 10, 20, 30
+  EXPECT_EQ(metrics["gp"]["online.failures"], 0);
+  EXPECT_EQ(metrics["gp"]["online.window_points"], 15);  // 29 transitions, window of 15
+  EXPECT_GT(metrics["gp"]["online.update_ms_median"], 0);
+  EXPECT_EQ(metrics["mpc"]["failures"], 0);
+  // Off by default: no online metrics.
+  const auto plain =
+      RunClosedLoop(LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", kSmallGp), 2);
+  EXPECT_EQ(plain.at("gp").count("online.updates"), 0u);
+}
+
+// Cautious constraints: with tightening_sigmas the obstacles the NLP sees grow along the
+// horizon (GP variance accumulates), and never without it.
+TEST(GpMpcControllerTest, TighteningGrowsObstaclesAlongTheHorizon) {
+  std::vector<std::string> overrides = kSmallGp;
+  overrides.push_back("controller.gp.tightening_sigmas=2");
+  const auto cautious =
+      RunClosedLoop(LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", overrides), 5);
+  EXPECT_GT(cautious.at("mpc").at("tightening_max_m"), 0.0);
+  EXPECT_EQ(cautious.at("mpc").at("failures"), 0);
+  const auto plain =
+      RunClosedLoop(LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", kSmallGp), 2);
+  EXPECT_EQ(plain.at("mpc").count("tightening_max_m"), 0u);
+}
+
+// gp_mpc for the tracking model: the residual GP maps the six velocities and six acceleration
+// inputs to six velocity residuals, and the controller solves with it.
+TEST(GpMpcControllerTest, TrackingModelTrainsAndSolves) {
+  const World world = LoadWorld("worlds/gp/track_spiral_fouled_gp_mpc.yaml", kSmallGp);
+  std::vector<ControlResult> results;
+  auto metrics = RunClosedLoop(world, 3, &results);
+  EXPECT_EQ(metrics["mpc"]["failures"], 0);
+  EXPECT_EQ(metrics["gp"]["training_points"], 150);
+  EXPECT_GT(metrics["gp"]["hyperparameters.du.l.udot"], 0);
+  ASSERT_EQ(results.back().model_input.size(), 6);
+  EXPECT_EQ(results.back().command.size(), 6);
+}
+
+// controller.mpc.nominal_coefficients is what residual training learns against: a fouled plant
+// sampled against Prestero's clean hull has a surge residual that exceeds the one against the
+// plant's own table by the extra drag, in sign and size.
+TEST(GpResidualTrainingTest, ResidualIsMeasuredAgainstTheNominalCoefficients) {
+  const World fouled = LoadWorld("worlds/gp/track_spiral_fouled_gp_mpc.yaml", kSmallGp);
+  ASSERT_TRUE(fouled.spec.controller.mpc.nominal_coefficients);
+  World matched = fouled;
+  matched.spec.controller.mpc.nominal_coefficients.reset();  // nominal = the fouled plant
+  const ResidualDataSet against_clean = CollectResidualData(fouled, fouled.spec.controller.gp);
+  const ResidualDataSet against_plant = CollectResidualData(matched, matched.spec.controller.gp);
+  // Extra surge drag dX = (Xuu_plant - Xuu_nominal) u|u| over one period, through the surge
+  // mass (m - Xud): the mean residual at the sampled speeds.
+  const Remus100Coefficients& plant = fouled.spec.vehicle.coefficients;
+  const Remus100Coefficients& clean = *fouled.spec.controller.mpc.nominal_coefficients;
+  const double T = fouled.spec.controller.period;
+  const double surge_mass = plant.W / plant.g - plant.Xud;
+  double expected = 0.0;
+  for (Eigen::Index i = 0; i < against_clean.inputs.rows(); ++i) {
+    const double u = against_clean.inputs(i, 0);
+    expected += T * (plant.Xuu - clean.Xuu) * u * std::abs(u) / surge_mass;
+  }
+  expected /= static_cast<double>(against_clean.inputs.rows());
+  const double clean_mean = against_clean.residuals.col(0).mean();
+  const double plant_mean = against_plant.residuals.col(0).mean();
+  // Both data sets share the hold's discretisation residual (the plant's acceleration drifts
+  // within the period; ~1e-3 m/s here), so the nominal set's effect is their difference.
+  EXPECT_LT(expected, -1e-3);
+  EXPECT_NEAR(clean_mean - plant_mean, expected, 0.2 * std::abs(expected))
+      << "against the clean hull " << clean_mean << ", against the plant " << plant_mean;
+}
+
+// A learned model can make the problem infeasible: here a GP that adds +0.05 m/s of surge per
+// step at the surge bound, with the paper's u'_min = 0 (no braking). The GP-MPC then applies
+// the nominal MPC's solution, counts and logs it.
+TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeasible) {
+  const ResidualLayout layout = ResidualLayoutFor("tracking_6dof");
+  std::mt19937 generator(9);
+  Eigen::MatrixXd z(80, 12), d(80, 6);
+  for (int i = 0; i < 80; ++i) {
+    for (int j = 0; j < 12; ++j)
+      z(i, j) = (j == 0 ? 1.55 : 0.0) + 0.2 * (SeededUniform(&generator) - 0.5);
+    for (int o = 0; o < 6; ++o)
+      d(i, o) = (o == 0 ? 0.05 : 0.0) + 1e-4 * (SeededUniform(&generator) - 0.5);
+  }
+  GpTrainingOptions options;
+  options.inducing_points = 20;
+  options.fit.restarts = 1;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gp_mpc_fallback";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "push.gp").string();
+  SaveGpModel(TrainGpModel(z, d, layout.input_names, layout.output_names, options), file);
+
+  const World world = LoadWorld("worlds/gp/track_spiral_gp_mpc.yaml",
+                                {"controller.gp.model=" + file, "vehicle.initial.u=1.55"});
+  ASSERT_EQ(world.spec.controller.mpc.input_min[0], 0.0);  // no braking
+  std::unique_ptr<Controller> controller = MakeController(world);
+  ControlRequest request;
+  request.measured =
+      Plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1).State();
+  request.applied = Eigen::VectorXd::Zero(6);
+  const ControlResult result = controller->Compute(request);
+  EXPECT_FALSE(result.solve_failed);
+  EXPECT_TRUE(result.command.allFinite());
+  std::map<std::string, std::map<std::string, double>> metrics;
+  controller->ReportMetrics(&metrics);
+  EXPECT_EQ(metrics["mpc"]["failures"], 1);  // the GP-MPC's own solve
+  EXPECT_EQ(metrics["gp"]["nominal_fallbacks"], 1);
+  bool logged = false;
+  for (const std::string& line : controller->DrainLog()) {
+    logged = logged || line.find("applying the nominal MPC's solution") != std::string::npos;
+  }
+  EXPECT_TRUE(logged);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace auvsim

@@ -1,6 +1,8 @@
 // The GP residual prediction model (eq. 54): nominal step plus GP mean on doubles, and exact
 // first and second derivatives through the jets the MPC's NLP uses.
 
+#include <array>
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -12,6 +14,7 @@
 #include "control/models/horizontal_model.h"
 #include "control/models/jet.h"
 #include "control/models/model_coefficients.h"
+#include "control/models/tracking_model.h"
 
 namespace auvsim {
 namespace {
@@ -107,8 +110,57 @@ TEST(GpResidualModelTest, RejectsMismatchedLayouts) {
   EXPECT_THROW(Model(nominal, gp, {0, 1, 2, 6}, {0, 1, 2}), std::runtime_error);
   // x (index 3) enters the horizontal model linearly: not allowed as a GP input.
   EXPECT_THROW(Model(nominal, gp, {0, 1, 3, 6, 7}, {0, 1, 2}), std::runtime_error);
-  EXPECT_THROW(Model(nominal, nullptr, {0, 1, 2, 6, 7}, {0, 1, 2}), std::runtime_error);
-  EXPECT_THROW(ResidualLayoutFor("tracking_6dof"), std::runtime_error);
+  EXPECT_THROW(Model(nominal, std::shared_ptr<const GpModel>(), {0, 1, 2, 6, 7}, {0, 1, 2}),
+               std::runtime_error);
+  EXPECT_THROW(ResidualLayoutFor("no_such_model"), std::runtime_error);
+}
+
+// The tracking model's inputs u' enter its step linearly, so the GP-MPC adds them to the
+// nonlinear variables: the residual reads them and its Hessian over them is not zero.
+TEST(GpResidualModelTest, TrackingResidualReadsTheAccelerationInputs) {
+  using Model = GpResidualModel<TrackingModel>;
+  const std::array<int, 15> expected = {0, 1, 2, 3, 4, 5, 9, 10, 11, 12, 13, 14, 15, 16, 17};
+  EXPECT_EQ(Model::kActive, expected);
+  // Horizontal: its inputs are already nonlinear variables; the set is unchanged.
+  EXPECT_EQ(GpResidualModel<HorizontalModel>::kActive, HorizontalModel::kActive);
+
+  // A residual on surge that depends on the surge acceleration input: d_u = 0.02 udot^2.
+  const ResidualLayout layout = ResidualLayoutFor("tracking_6dof");
+  std::mt19937 generator(5);
+  Eigen::MatrixXd z(120, 12), d(120, 6);
+  for (int i = 0; i < 120; ++i) {
+    for (int j = 0; j < 12; ++j) z(i, j) = SeededUniform(&generator) - 0.5;
+    d.row(i).setZero();
+    d(i, 0) = 0.02 * z(i, 6) * z(i, 6) + 1e-4 * (SeededUniform(&generator) - 0.5);
+    for (int j = 1; j < 6; ++j) d(i, j) = 1e-4 * (SeededUniform(&generator) - 0.5);
+  }
+  GpTrainingOptions options;
+  options.inducing_points = 30;
+  options.fit.restarts = 1;
+  const auto gp = std::make_shared<const GpModel>(
+      TrainGpModel(z, d, layout.input_names, layout.output_names, options));
+  const Model model(TrackingModel(0.1), gp, layout.gp_inputs, layout.velocity_indices);
+  constexpr int kN = 18;
+  Eigen::Matrix<double, kN, 1> b;
+  for (int i = 0; i < kN; ++i) b[i] = 0.1 * std::sin(1.0 + i);
+  using J2 = Jet2<kN>;
+  J2 xs[kN], next[12];
+  for (int i = 0; i < kN; ++i) xs[i] = J2::Variable(b[i], i);
+  model.Step(xs, xs + 12, next);
+  auto surge = [&](Eigen::Matrix<double, kN, 1> v) {
+    double n[12];
+    model.Step(v.data(), v.data() + 12, n);
+    return n[0];
+  };
+  const double h = 1e-3;
+  Eigen::Matrix<double, kN, 1> plus = b, minus = b;
+  plus[12] += h;
+  minus[12] -= h;
+  const double fd = (surge(plus) - surge(minus)) / (2.0 * h);
+  const double fd2 = (surge(plus) - 2.0 * surge(b) + surge(minus)) / (h * h);
+  EXPECT_NEAR(next[0].g[12], fd, 1e-6);
+  EXPECT_NEAR(next[0].h(12, 12), fd2, 1e-4);
+  EXPECT_GT(std::abs(next[0].h(12, 12)), 1e-3);  // the learned curvature (0.04) is seen
 }
 
 }  // namespace
