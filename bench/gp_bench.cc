@@ -14,6 +14,7 @@
 
 #include "control/gp/gp_model.h"
 #include "control/gp/gp_mpc_controller.h"
+#include "control/gp/gp_residual_model.h"
 #include "control/gp/seeded_uniform.h"
 #include "control/mpc/mpc_controller.h"
 #include "engine/plant/plant.h"
@@ -111,36 +112,89 @@ BENCHMARK(BM_GpTrain2000Points)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
 
-// One warm-started MPC solve from the start of worlds/gp/static_c_current_*.yaml: Arg 0 the
-// nominal MPC, Arg 1 the GP-MPC (residual trained once, 600 points, 100 inducing).
-const ResidualGp& CachedResidual(const World& world) {
-  static const ResidualGp residual = ObtainResidualGp(world);
-  return residual;
+// MPC vs GP-MPC on the same plant: 15 s of closed loop (plant at its physics rate, controller
+// every period, no measurement noise) from the start of a world pair; the counter
+// solve_ms_median is the median wall time of the loop's 150 solves. Arg 0 picks the pair, Arg 1
+// the controller (0 nominal MPC, 1 GP-MPC with the world's in-run GP, trained once outside the
+// timing).
+struct WorldPair {
+  const char* mpc;
+  const char* gp_mpc;
+};
+constexpr WorldPair kPairs[] = {
+    {"worlds/gp/static_c_current_mpc.yaml", "worlds/gp/static_c_current_gp_mpc.yaml"},
+    {"worlds/gp/track_spiral_fouled_mpc.yaml", "worlds/gp/track_spiral_fouled_gp_mpc.yaml"},
+};
+
+World LoadBenchWorld(const char* relative) {
+  World world;
+  world.file = std::filesystem::path(AUVSIM_SOURCE_DIR) / relative;
+  world.spec = LoadWorldFile(world.file).spec;
+  return world;
 }
 
-void BM_MpcSolveInCrossCurrent(benchmark::State& state) {
-  const bool with_gp = state.range(0) == 1;
-  World world;
-  world.file =
-      std::filesystem::path(AUVSIM_SOURCE_DIR) /
-      (with_gp ? "worlds/gp/static_c_current_gp_mpc.yaml" : "worlds/gp/static_c_current_mpc.yaml");
-  world.spec = LoadWorldFile(world.file).spec;
-  std::unique_ptr<Controller> controller =
-      with_gp ? MakeMpcController(world, CachedResidual(world).model) : MakeMpcController(world);
-  Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
-  ControlRequest request;
-  request.measured = plant.State();
-  request.applied = Eigen::VectorXd::Zero(3);
-  controller->Compute(request);  // cold start outside the timing
-  for (auto _ : state) benchmark::DoNotOptimize(controller->Compute(request));
+std::shared_ptr<const ResidualGpSlot> CachedResidual(int pair) {
+  static std::map<int, std::shared_ptr<const ResidualGpSlot>> cache;
+  auto& slot = cache[pair];
+  if (!slot) {
+    const World world = LoadBenchWorld(kPairs[pair].gp_mpc);
+    slot = std::make_shared<const ResidualGpSlot>(ResidualGpSlot{ObtainResidualGp(world).model});
+  }
+  return slot;
+}
+
+void BM_ClosedLoopSolve(benchmark::State& state) {
+  const int pair = static_cast<int>(state.range(0));
+  const bool with_gp = state.range(1) == 1;
+  const World world = LoadBenchWorld(with_gp ? kPairs[pair].gp_mpc : kPairs[pair].mpc);
+  const std::shared_ptr<const ResidualGpSlot> residual = with_gp ? CachedResidual(pair) : nullptr;
+  const double period = world.spec.controller.period;
+  const int substeps = static_cast<int>(std::lround(period * world.spec.physics.rate));
   std::map<std::string, std::map<std::string, double>> metrics;
-  controller->ReportMetrics(&metrics);
+  for (auto _ : state) {
+    std::unique_ptr<Controller> controller =
+        with_gp ? MakeMpcController(world, residual) : MakeMpcController(world);
+    Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
+    ControlRequest request;
+    request.applied = Eigen::VectorXd::Zero(world.NumInputs());
+    for (int k = 0; k < 150; ++k) {
+      request.t = k * period;
+      request.measured = plant.State();
+      const ControlResult result = controller->Compute(request);
+      plant.SetCommand(result.command);
+      plant.Advance(substeps);
+      request.applied = result.command;
+    }
+    metrics.clear();
+    controller->ReportMetrics(&metrics);
+  }
+  state.counters["solve_ms_median"] = metrics["mpc"]["solve_ms.median"];
   state.counters["failures"] = metrics["mpc"]["failures"];
 }
-BENCHMARK(BM_MpcSolveInCrossCurrent)
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_ClosedLoopSolve)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+
+// What one GP-MPC stage asks of the GP on Jet2: means, Jacobian and one Hessian per output, on
+// the tracking layout (12 inputs, 6 outputs, 100 inducing points) of the fouled-spiral pair.
+void BM_GpPredictMeanDerivativesTracking(benchmark::State& state) {
+  const GpModel& gp = *CachedResidual(1)->model;
+  const Eigen::VectorXd query = gp.data().training_inputs.row(0).transpose();
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd jacobian;
+  std::vector<Eigen::MatrixXd> hessians;
+  for (auto _ : state) {
+    gp.PredictMeanDerivatives(query, &mean, &jacobian, &hessians);
+    benchmark::DoNotOptimize(hessians.data());
+  }
+  state.counters["inputs"] = gp.input_dimension();
+  state.counters["inducing"] = gp.posterior(0).basis_size();
+}
+BENCHMARK(BM_GpPredictMeanDerivativesTracking)
+    ->Unit(benchmark::kMicrosecond)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
 
