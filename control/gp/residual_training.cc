@@ -83,21 +83,19 @@ Exciter UnderactuatedExciter(const World& world, int inputs) {
   };
 }
 
-// Tracking model: random velocity and attitude targets inside the MPC's state bounds (80 %
-// of each bounded range, the heading free), reached by saturated proportional acceleration
-// commands inside its input bounds, commanded through the same inversion as the MPC.
+// Tracking model: random velocity and attitude targets uniform over the MPC's state bounds (the
+// operating range; unbounded entries use `fallback`, the heading is free), reached by saturated
+// proportional acceleration commands inside its input bounds, through the MPC's inversion.
 Exciter TrackingExciter(const World& world) {
   const MpcSpec& mpc = world.spec.controller.mpc;
   constexpr double kVelocityGain = 1.0;  // 1/s
   constexpr double kAttitudeGain = 0.5;  // 1/s
-  constexpr double kFill = 0.8;
   auto target_range = [&](int i, double fallback) {
     double lo = mpc.state_min.size() ? mpc.state_min[i] : -fallback;
     double hi = mpc.state_max.size() ? mpc.state_max[i] : fallback;
     lo = std::isfinite(lo) ? lo : -fallback;
     hi = std::isfinite(hi) ? hi : fallback;
-    const double mid = 0.5 * (lo + hi), half = 0.5 * kFill * (hi - lo);
-    return std::pair<double, double>(mid - half, mid + half);
+    return std::pair<double, double>(lo, hi);
   };
   const Eigen::VectorXd lo = mpc.input_min, hi = mpc.input_max;
   const auto inversion = std::make_shared<TrackingInversion>(world.spec);
