@@ -67,6 +67,7 @@ class GpMpcController final : public Controller {
         slot_(std::make_shared<ResidualGpSlot>(ResidualGpSlot{residual_.model})),
         mpc_(MakeMpcController(world, slot_)),
         nominal_(MakeMpcController(world)),
+        fallback_steps_(world.spec.controller.gp.fallback_steps),
         online_(world.spec.controller.gp.online),
         predict_us_(MedianPredictMicroseconds(*residual_.model)) {
     if (online_.window > 0) sampler_.emplace(world);
@@ -79,6 +80,14 @@ class GpMpcController final : public Controller {
 
   ControlResult Compute(const ControlRequest& request) override {
     if (sampler_) Observe(request);
+    if (hold_ > 0) {
+      --hold_;
+      ControlResult nominal = nominal_->Compute(request);
+      Drain(nominal_.get());
+      ++nominal_steps_;
+      if (sampler_) previous_ = Previous{request.measured, nominal.model_input};
+      return nominal;
+    }
     ControlResult result = mpc_->Compute(request);
     Drain(mpc_.get());
     if (result.solve_failed) {
@@ -88,8 +97,12 @@ class GpMpcController final : public Controller {
       Drain(nominal_.get());
       if (!nominal.solve_failed) {
         ++nominal_fallbacks_;
+        ++nominal_steps_;
+        hold_ = fallback_steps_;
         log_.push_back("t=" + std::to_string(request.t) +
-                       ": gp_mpc: GP-MPC solve failed, applying the nominal MPC's solution");
+                       ": gp_mpc: GP-MPC solve failed, applying the nominal MPC's solution" +
+                       (hold_ > 0 ? " (and for the next " + std::to_string(hold_) + " steps)"
+                                  : std::string()));
         result = std::move(nominal);
       }
     }
@@ -109,6 +122,7 @@ class GpMpcController final : public Controller {
     m["predict_us"] = predict_us_;
     m["loaded"] = residual_.loaded ? 1.0 : 0.0;
     m["nominal_fallbacks"] = nominal_fallbacks_;
+    m["nominal_steps"] = nominal_steps_;
     for (std::size_t o = 0; o < data.hyperparameters.size(); ++o) {
       const SeArdHyperparameters& h = data.hyperparameters[o];
       const std::string prefix = "hyperparameters." + data.output_names[o] + ".";
@@ -186,10 +200,14 @@ class GpMpcController final : public Controller {
   ResidualGp residual_;  // the offline GP
   std::shared_ptr<ResidualGpSlot> slot_;
   std::unique_ptr<Controller> mpc_;
-  // Solved only when the GP-MPC fails. Its warm start is then its own last solution, however
-  // old: a starting guess only, re-simulated from the measured state.
+  // Steers when a GP-MPC solve fails and for fallback_steps after. Each of the two warm-starts
+  // from its own last solution, however old: a starting guess, re-simulated from the measured
+  // state.
   std::unique_ptr<Controller> nominal_;
-  int nominal_fallbacks_ = 0;
+  int nominal_fallbacks_ = 0;  // failed GP-MPC solves the nominal MPC stood in for
+  int nominal_steps_ = 0;      // control steps the nominal MPC steered (fallbacks and holds)
+  int fallback_steps_;
+  int hold_ = 0;  // steps the nominal MPC still steers
   GpOnlineSpec online_;
   double predict_us_;
   std::optional<ResidualSampler> sampler_;  // online update only

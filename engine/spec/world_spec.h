@@ -415,6 +415,10 @@ struct GpSpec {
   // (linearized) and every obstacle is grown by this many standard deviations of the predicted
   // position at each stage. 0 = the plain mean-based constraints of the paper.
   double tightening_sigmas = 0.0;
+  // After a GP-MPC solve fails and the nominal MPC's solution is applied instead, the nominal
+  // MPC keeps steering this many further control steps before the GP-MPC is tried again
+  // (a learned model that makes the problem infeasible tends to stay so for a while).
+  int fallback_steps = 10;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -425,6 +429,7 @@ struct GpSpec {
     a->Visit("excitation_duration", &excitation_duration, check::Positive{});
     a->Visit("online", &online);
     a->Visit("tightening_sigmas", &tightening_sigmas, check::InRange{0.0, 10.0});
+    a->Visit("fallback_steps", &fallback_steps, check::InRange{0, 100000});
   }
 };
 

@@ -349,6 +349,18 @@ TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeas
     logged = logged || line.find("applying the nominal MPC's solution") != std::string::npos;
   }
   EXPECT_TRUE(logged);
+  // The nominal MPC keeps steering for controller.gp.fallback_steps (10) further steps without
+  // another GP-MPC attempt.
+  ASSERT_EQ(world.spec.controller.gp.fallback_steps, 10);
+  for (int k = 0; k < 10; ++k) EXPECT_FALSE(controller->Compute(request).solve_failed);
+  metrics.clear();
+  controller->ReportMetrics(&metrics);
+  EXPECT_EQ(metrics["mpc"]["solves"], 1);
+  EXPECT_EQ(metrics["gp"]["nominal_steps"], 11);
+  controller->Compute(request);  // the GP-MPC is tried again
+  metrics.clear();
+  controller->ReportMetrics(&metrics);
+  EXPECT_EQ(metrics["mpc"]["solves"], 2);
   std::filesystem::remove_all(dir);
 }
 
