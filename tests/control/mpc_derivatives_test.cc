@@ -1,14 +1,21 @@
 // Exact derivatives of the MPC NLP (gradient, constraint Jacobian, Lagrangian Hessian) against
 // central finite differences, for every prediction model, with obstacle constraints, the
-// discrete-time CBF coupling (gamma < 1) and random multipliers.
+// discrete-time CBF coupling (gamma < 1) and random multipliers; and for the GP-MPC models
+// (nominal + GP mean), where the tracking model's acceleration inputs join the Hessian.
 // Tolerance: |exact - fd| <= 1e-4 * (1 + |exact|) with step 1e-6 (the FD truncation error of
 // these smooth functions is ~1e-8 relative; v|v| terms are kept away from v = 0).
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "control/gp/gp_residual_model.h"
+#include "control/gp/residual_training.h"
+#include "control/gp/seeded_uniform.h"
 #include "control/models/horizontal_model.h"
 #include "control/models/model_3d.h"
 #include "control/models/tracking_model.h"
@@ -173,6 +180,43 @@ TEST(MpcDerivativesTest, HorizontalModelMatchesFiniteDifferences) {
 TEST(MpcDerivativesTest, Model3dMatchesFiniteDifferences) {
   // 0.2 s: two Euler substeps, so the composition is checked as well.
   CheckDerivatives(Model3d(Remus100Coefficients{}, 0.2), false);
+}
+
+// A smooth synthetic residual GP for `mpc_model`'s layout, on inputs in [-1.3, 1.3] (where
+// RandomPoint puts the variables), with ~1e-4 noise so the fitted noise level is realistic.
+std::shared_ptr<const GpModel> SyntheticResidual(const std::string& mpc_model) {
+  const ResidualLayout layout = ResidualLayoutFor(mpc_model);
+  const int d = static_cast<int>(layout.input_names.size());
+  const int m = static_cast<int>(layout.output_names.size());
+  std::mt19937 generator(11);
+  Eigen::MatrixXd z(200, d), y(200, m);
+  for (int i = 0; i < 200; ++i) {
+    for (int j = 0; j < d; ++j) z(i, j) = 2.6 * SeededUniform(&generator) - 1.3;
+    for (int o = 0; o < m; ++o) {
+      y(i, o) = 0.02 * std::sin(z(i, o % d) + z(i, d - 1 - o % d)) +
+                1e-4 * (SeededUniform(&generator) - 0.5);
+    }
+  }
+  GpTrainingOptions options;
+  options.inducing_points = 30;
+  options.fit.restarts = 1;
+  return std::make_shared<const GpModel>(
+      TrainGpModel(z, y, layout.input_names, layout.output_names, options));
+}
+
+template <class Nominal>
+GpResidualModel<Nominal> WithResidual(const Nominal& nominal, const std::string& mpc_model) {
+  const ResidualLayout layout = ResidualLayoutFor(mpc_model);
+  return GpResidualModel<Nominal>(nominal, SyntheticResidual(mpc_model), layout.gp_inputs,
+                                  layout.velocity_indices);
+}
+
+TEST(MpcDerivativesTest, GpTrackingModelMatchesFiniteDifferences) {
+  CheckDerivatives(WithResidual(TrackingModel(0.1), "tracking_6dof"), false);
+}
+
+TEST(MpcDerivativesTest, GpHorizontalModelMatchesFiniteDifferences) {
+  CheckDerivatives(WithResidual(HorizontalModel(Remus100Coefficients{}, 0.1), "horizontal"), true);
 }
 
 }  // namespace
