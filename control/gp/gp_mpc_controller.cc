@@ -63,10 +63,10 @@ double MedianPredictMicroseconds(const GpModel& gp) {
 class GpMpcController final : public Controller {
  public:
   GpMpcController(const World& world, ResidualGp residual)
-      : residual_(std::move(residual)),
+      : world_(world),
+        residual_(std::move(residual)),
         slot_(std::make_shared<ResidualGpSlot>(ResidualGpSlot{residual_.model})),
         mpc_(MakeMpcController(world, slot_)),
-        nominal_(MakeMpcController(world)),
         fallback_steps_(world.spec.controller.gp.fallback_steps),
         online_(world.spec.controller.gp.online),
         predict_us_(MedianPredictMicroseconds(*residual_.model)) {
@@ -82,8 +82,8 @@ class GpMpcController final : public Controller {
     if (sampler_) Observe(request);
     if (hold_ > 0) {
       --hold_;
-      ControlResult nominal = nominal_->Compute(request);
-      Drain(nominal_.get());
+      ControlResult nominal = Nominal().Compute(request);
+      Drain(&Nominal());
       ++nominal_steps_;
       if (sampler_) previous_ = Previous{request.measured, nominal.model_input};
       return nominal;
@@ -93,8 +93,8 @@ class GpMpcController final : public Controller {
     if (result.solve_failed) {
       // The learned model can make the problem infeasible (e.g. a residual pushing a state past
       // a bound no input can counter); the nominal MPC's solution is the safer fallback.
-      ControlResult nominal = nominal_->Compute(request);
-      Drain(nominal_.get());
+      ControlResult nominal = Nominal().Compute(request);
+      Drain(&Nominal());
       if (!nominal.solve_failed) {
         ++nominal_fallbacks_;
         ++nominal_steps_;
@@ -147,6 +147,10 @@ class GpMpcController final : public Controller {
   }
 
  private:
+  Controller& Nominal() {
+    if (!nominal_) nominal_ = MakeMpcController(world_);  // built at its first use
+    return *nominal_;
+  }
   void Drain(Controller* controller) {
     for (std::string& line : controller->DrainLog()) log_.push_back(std::move(line));
   }
@@ -197,6 +201,7 @@ class GpMpcController final : public Controller {
     }
   }
 
+  const World& world_;
   ResidualGp residual_;  // the offline GP
   std::shared_ptr<ResidualGpSlot> slot_;
   std::unique_ptr<Controller> mpc_;

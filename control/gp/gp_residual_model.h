@@ -145,16 +145,22 @@ class GpResidualModel {
     slot_->model->PredictMeanDerivatives(values, &mean_, &jacobian_, &hessians_);
     const Eigen::Index d = jacobian_.cols();
     // Chain rule with G = [g_1 .. g_d] (N x d): g = G J^T, H = G H_gp G^T + sum_j J_j h_j.
-    Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, GpModel::kMaxInputs> G(N, d);
-    for (Eigen::Index j = 0; j < d; ++j) G.col(j) = z[j].g;
+    // In the NLP every GP input is a variable itself (h_j = 0); the sum runs over the others.
+    using Block = Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, GpModel::kMaxInputs>;
+    Block G(N, d), GH(N, d);
+    int curved[GpModel::kMaxInputs];
+    int curved_count = 0;
+    for (Eigen::Index j = 0; j < d; ++j) {
+      G.col(j) = z[j].g;
+      if (!z[j].h.isZero(0.0)) curved[curved_count++] = static_cast<int>(j);
+    }
     for (std::size_t o = 0; o < velocity_indices_.size(); ++o) {
       const auto row = static_cast<Eigen::Index>(o);
       Jet2<N> r(mean_[row]);
       r.g.noalias() = G * jacobian_.row(row).transpose();
-      r.h.noalias() = G * hessians_[o] * G.transpose();
-      for (Eigen::Index j = 0; j < d; ++j) {
-        if (!z[j].h.isZero(0.0)) r.h += jacobian_(row, j) * z[j].h;
-      }
+      GH.noalias() = G * hessians_[o];
+      r.h.noalias() = GH * G.transpose();
+      for (int c = 0; c < curved_count; ++c) r.h += jacobian_(row, curved[c]) * z[curved[c]].h;
       xn[velocity_indices_[o]] = xn[velocity_indices_[o]] + r;
     }
   }

@@ -341,15 +341,20 @@ class MpcNlp final : public MpcNlpBase {
   }
 
   void finalize_solution(Ipopt::SolverReturn status, Index, const Number* z, const Number* z_L,
-                         const Number* z_U, Index, const Number* g, const Number* lambda, Number,
+                         const Number* z_U, Index, const Number*, const Number* lambda, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     last_status_ = status;
     last_ok_ = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
     // An iterate cut off by the iteration or time limit is still a usable (suboptimal) plan
-    // when it satisfies the constraints; bounds hold at every interior-point iterate.
-    last_inexact_ = !last_ok_ &&
-                    (status == Ipopt::MAXITER_EXCEEDED || status == Ipopt::CPUTIME_EXCEEDED) &&
-                    g != nullptr && MaxViolation(g) <= kUsableViolation;
+    // when it satisfies the constraints; bounds hold at every interior-point iterate. The
+    // constraints are re-evaluated here: a stop inside the restoration phase hands over `g`
+    // values that are not the original problem's.
+    last_inexact_ = false;
+    if (!last_ok_ && (status == Ipopt::MAXITER_EXCEEDED || status == Ipopt::CPUTIME_EXCEEDED)) {
+      std::vector<double> constraints(m_);
+      last_inexact_ = eval_g(n_, z, true, m_, constraints.data()) &&
+                      MaxViolation(constraints.data()) <= kUsableViolation;
+    }
     if (!last_ok_ && !last_inexact_) return;
     sol_.assign(z, z + n_);
     sol_zl_.assign(z_L, z_L + n_);

@@ -329,6 +329,8 @@ TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeas
   const std::string file = (dir / "push.gp").string();
   SaveGpModel(TrainGpModel(z, d, layout.input_names, layout.output_names, options), file);
 
+  // Fast machines see Ipopt prove infeasibility; slow ones (sanitizers) stop on max_cpu_time
+  // first, and the iterate it stops at must not count as a usable plan either.
   const World world = LoadWorld("worlds/gp/track_spiral_gp_mpc.yaml",
                                 {"controller.gp.model=" + file, "vehicle.initial.u=1.55"});
   ASSERT_EQ(world.spec.controller.mpc.input_min[0], 0.0);  // no braking
