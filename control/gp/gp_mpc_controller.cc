@@ -80,30 +80,28 @@ class GpMpcController final : public Controller {
 
   ControlResult Compute(const ControlRequest& request) override {
     if (sampler_) Observe(request);
+    ControlResult result;
     if (hold_ > 0) {
       --hold_;
-      ControlResult nominal = Nominal().Compute(request);
-      Drain(&Nominal());
+      result = SteerNominal(request);
       ++nominal_steps_;
-      if (sampler_) previous_ = Previous{request.measured, nominal.model_input};
-      return nominal;
-    }
-    ControlResult result = mpc_->Compute(request);
-    Drain(mpc_.get());
-    if (result.solve_failed) {
-      // The learned model can make the problem infeasible (e.g. a residual pushing a state past
-      // a bound no input can counter); the nominal MPC's solution is the safer fallback.
-      ControlResult nominal = Nominal().Compute(request);
-      Drain(&Nominal());
-      if (!nominal.solve_failed) {
-        ++nominal_fallbacks_;
-        ++nominal_steps_;
-        hold_ = fallback_steps_;
-        log_.push_back("t=" + std::to_string(request.t) +
-                       ": gp_mpc: GP-MPC solve failed, applying the nominal MPC's solution" +
-                       (hold_ > 0 ? " (and for the next " + std::to_string(hold_) + " steps)"
-                                  : std::string()));
-        result = std::move(nominal);
+    } else {
+      result = mpc_->Compute(request);
+      Drain(mpc_.get());
+      if (result.solve_failed) {
+        // The learned model can make the problem infeasible (e.g. a residual pushing a state
+        // past a bound no input can counter); the nominal MPC's solution is the safer fallback.
+        ControlResult nominal = SteerNominal(request);
+        if (!nominal.solve_failed) {
+          ++nominal_fallbacks_;
+          ++nominal_steps_;
+          hold_ = fallback_steps_;
+          log_.push_back("t=" + std::to_string(request.t) +
+                         ": gp_mpc: GP-MPC solve failed, applying the nominal MPC's solution" +
+                         (hold_ > 0 ? " (and for the next " + std::to_string(hold_) + " steps)"
+                                    : std::string()));
+          result = std::move(nominal);
+        }
       }
     }
     if (sampler_) previous_ = Previous{request.measured, result.model_input};
@@ -147,9 +145,12 @@ class GpMpcController final : public Controller {
   }
 
  private:
-  Controller& Nominal() {
+  // The nominal MPC's step (its log drained into this controller's).
+  ControlResult SteerNominal(const ControlRequest& request) {
     if (!nominal_) nominal_ = MakeMpcController(world_);  // built at its first use
-    return *nominal_;
+    ControlResult result = nominal_->Compute(request);
+    Drain(nominal_.get());
+    return result;
   }
   void Drain(Controller* controller) {
     for (std::string& line : controller->DrainLog()) log_.push_back(std::move(line));

@@ -12,6 +12,7 @@
 #include "control/models/horizontal_model.h"
 #include "control/models/model_3d.h"
 #include "control/models/model_coefficients.h"
+#include "control/models/model_state.h"
 #include "control/models/tracking_inversion.h"
 #include "control/models/tracking_model.h"
 #include "engine/plant/measurement_noise.h"
@@ -178,22 +179,12 @@ ResidualSampler::ResidualSampler(const World& world)
   const Remus100Coefficients coeffs =
       DensityScaled(NominalCoefficients(spec), spec.environment.water_density);
   const double period = spec.controller.period;
+  state_ = [model](const VehicleState& s) { return ModelStateOf(model, s); };
   if (model == "horizontal") {
-    state_ = [](const VehicleState& s) {
-      Eigen::VectorXd x(6);
-      x << s.nu[0], s.nu[1], s.nu[5], s.position.x(), s.position.y(), s.euler.z();
-      return x;
-    };
     step_ = StepOf(HorizontalModel(coeffs, period));
   } else if (model == "3d") {
-    state_ = [](const VehicleState& s) {
-      Eigen::VectorXd x(10);
-      x << s.nu[0], s.nu[1], s.nu[2], s.nu[4], s.nu[5], s.position, s.euler.y(), s.euler.z();
-      return x;
-    };
     step_ = StepOf(Model3d(coeffs, period));
   } else {
-    state_ = [](const VehicleState& s) { return Eigen::VectorXd(ToVec12(s)); };
     step_ = StepOf(TrackingModel(period));
   }
 }

@@ -13,6 +13,7 @@
 #include "control/models/horizontal_model.h"
 #include "control/models/model_3d.h"
 #include "control/models/model_coefficients.h"
+#include "control/models/model_state.h"
 #include "control/models/tracking_inversion.h"
 #include "control/models/tracking_model.h"
 #include "control/mpc/mpc_nlp_impl.h"
@@ -273,21 +274,8 @@ std::vector<double> MpcController::ObstacleGrowth() const {
 }
 
 Eigen::VectorXd MpcController::ModelState(const VehicleState& s, double yaw) const {
-  Eigen::VectorXd x;
-  switch (kind_) {
-    case ModelKind::kTracking:
-      x = ToVec12(s);
-      x[kPsi] = yaw;
-      break;
-    case ModelKind::kHorizontal:
-      x.resize(6);
-      x << s.nu[0], s.nu[1], s.nu[5], s.position.x(), s.position.y(), yaw;
-      break;
-    case ModelKind::k3d:
-      x.resize(10);
-      x << s.nu[0], s.nu[1], s.nu[2], s.nu[4], s.nu[5], s.position, s.euler.y(), yaw;
-      break;
-  }
+  Eigen::VectorXd x = ModelStateOf(world_.spec.controller.mpc.model, s);
+  x[x.size() - 1] = yaw;  // continuous across +-pi
   return x;
 }
 
