@@ -57,6 +57,7 @@ auvsim_pkg(plplot plplot)
 add_subdirectory(engine)
 add_subdirectory(control)
 add_subdirectory(render)
+add_subdirectory(app)
 add_subdirectory(assets)
 
 

@@ -11,7 +11,8 @@
 #include "control/obstacles/inflation.h"
 #include "control/obstacles/mesh_constraints.h"
 #include "control/obstacles/mesh_ellipsoids.h"
-#include "engine/geometry/clearance.h"
+#include "engine/collision/hull_clearance.h"
+#include "engine/sim/clearance_scheduler.h"
 #include "engine/geometry/mesh_loader.h"
 #include "engine/geometry/pose.h"
 
@@ -37,25 +38,25 @@ void AddMesh(Scene* s, const char* file, const Vec3& position, const Vec3& orien
   ObstacleState st;
   st.id = static_cast<int>(s->states.size());
   st.kind = ObstacleKind::kMesh;
-  st.center = position;
+  st.position = position;
   s->states.push_back(st);
 }
 
 void AddEllipsoid(Scene* s, const Vec3& c, const Vec3& r) {
   EllipsoidSpec e;
-  e.center = c;
+  e.position = c;
   e.radii = r;
   s->world.spec.obstacles.push_back(e);
   s->world.meshes.push_back(nullptr);
   ObstacleState st;
   st.id = static_cast<int>(s->states.size());
-  st.center = c;
+  st.position = c;
   s->states.push_back(st);
 }
 
 void AddCylinder(Scene* s, const Vec3& c, const Eigen::Vector2d& r, double height) {
   CylinderSpec cy;
-  cy.center = c;
+  cy.position = c;
   cy.radii = r;
   cy.height = height;
   s->world.spec.obstacles.push_back(cy);
@@ -63,7 +64,7 @@ void AddCylinder(Scene* s, const Vec3& c, const Eigen::Vector2d& r, double heigh
   ObstacleState st;
   st.id = static_cast<int>(s->states.size());
   st.kind = ObstacleKind::kCylinder;
-  st.center = c;
+  st.position = c;
   s->states.push_back(st);
 }
 
@@ -102,7 +103,7 @@ VehicleState PoseAt(int which, double t) {
 void BM_ClearanceQuery(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0));
   const Scene scene = MakeScene(which);
-  const ClearanceMonitor monitor(scene.world);
+  const HullClearance monitor(scene.world);
   double t = 0.0, sink = 0.0;
   for (auto _ : state) {
     sink += monitor.Measure(PoseAt(which, t), scene.states, t).clearance;
@@ -113,21 +114,25 @@ void BM_ClearanceQuery(benchmark::State& state) {
 }
 BENCHMARK(BM_ClearanceQuery)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
-// One simulated 40 s pass at 200 Hz physics using the skip-ahead schedule; reports checks.
+// One simulated 40 s pass at 200 Hz physics with the run's schedule (ClearanceScheduler: a
+// measurement only when the travel budget since the last one is used up); reports checks.
 void BM_ClearancePerSimulatedSecond(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0));
   const Scene scene = MakeScene(which);
-  const ClearanceMonitor monitor(scene.world);
-  const MotionBounds bounds{2.5, 0.5, 0.0};
   const double h = 0.005, duration = 40.0;
   int checks = 0;
   for (auto _ : state) {
-    checks = 0;
-    for (double t = 0.0; t < duration;) {
-      const ClearanceSample c = monitor.Measure(PoseAt(which, t), scene.states, t);
-      ++checks;
-      t += std::min(monitor.NextCheckInterval(c, bounds, h), duration);
+    ClearanceScheduler scheduler(scene.world);
+    VehicleState before = PoseAt(which, 0.0);
+    scheduler.Measure(0.0, before, scene.states);
+    for (int k = 1; k * h <= duration; ++k) {
+      const VehicleState after = PoseAt(which, k * h);
+      scheduler.AfterSubstep(k * h, h, before, after, scene.states);
+      before = after;
     }
+    RunMetrics metrics;
+    scheduler.Report(&metrics);
+    checks = metrics.clearance_checks;
   }
   state.counters["checks_per_s"] = checks / duration;
   state.counters["every_substep_per_s"] = 1.0 / h;
@@ -161,7 +166,7 @@ void BM_MeshConstraintsPerControlStep(benchmark::State& state) {
   const double grow = CoverCapsule(HullSpec{}, 3).radius + 0.3;
   const MeshConstraintSet set(scene.world, grow);
   std::vector<Vec3> positions;
-  for (const ObstacleState& o : scene.states) positions.push_back(o.center);
+  for (const ObstacleState& o : scene.states) positions.push_back(o.position);
   std::vector<Vec3> path;
   double t = 0.0;
   size_t sink = 0;

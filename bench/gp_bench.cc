@@ -17,7 +17,7 @@
 #include "control/gp/gp_residual_model.h"
 #include "control/gp/seeded_uniform.h"
 #include "control/mpc/mpc_controller.h"
-#include "engine/plant/plant.h"
+#include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
 
@@ -127,10 +127,7 @@ constexpr WorldPair kPairs[] = {
 };
 
 World LoadBenchWorld(const char* relative) {
-  World world;
-  world.file = std::filesystem::path(AUVSIM_SOURCE_DIR) / relative;
-  world.spec = LoadWorldFile(world.file).spec;
-  return world;
+  return CompileWorld(LoadWorldFile(std::filesystem::path(AUVSIM_SOURCE_DIR) / relative));
 }
 
 std::shared_ptr<const ResidualGpSlot> CachedResidual(int pair) {
@@ -148,25 +145,12 @@ void BM_ClosedLoopSolve(benchmark::State& state) {
   const bool with_gp = state.range(1) == 1;
   const World world = LoadBenchWorld(with_gp ? kPairs[pair].gp_mpc : kPairs[pair].mpc);
   const std::shared_ptr<const ResidualGpSlot> residual = with_gp ? CachedResidual(pair) : nullptr;
-  const double period = world.spec.controller.period;
-  const int substeps = static_cast<int>(std::lround(period * world.spec.physics.rate));
   std::map<std::string, std::map<std::string, double>> metrics;
   for (auto _ : state) {
-    std::unique_ptr<Controller> controller =
-        with_gp ? MakeMpcController(world, residual) : MakeMpcController(world);
-    Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
-    ControlRequest request;
-    request.applied = Eigen::VectorXd::Zero(world.NumInputs());
-    for (int k = 0; k < 150; ++k) {
-      request.t = k * period;
-      request.measured = plant.State();
-      const ControlResult result = controller->Compute(request);
-      plant.SetCommand(result.command);
-      plant.Advance(substeps);
-      request.applied = result.command;
-    }
-    metrics.clear();
-    controller->ReportMetrics(&metrics);
+    Simulation simulation(world,
+                          with_gp ? MakeMpcController(world, residual) : MakeMpcController(world));
+    for (int k = 0; k < 150 && !simulation.done(); ++k) simulation.Step();
+    metrics = simulation.Finish().controller_metrics;
   }
   state.counters["solve_ms_median"] = metrics["mpc"]["solve_ms.median"];
   state.counters["failures"] = metrics["mpc"]["failures"];

@@ -1,5 +1,5 @@
-// MPC solve times in closed loop with the 6-DOF plant (warm-started Ipopt, one solve per control
-// period), for the three prediction models on the paper's worlds. Reports the solve-time median,
+// MPC solve times on the closed loop (engine/sim/simulation.h: the 6-DOF plant, the world's
+// obstacles and noise; warm-started Ipopt, one solve per control period), for the three prediction models on the paper's worlds. Reports the solve-time median,
 // p95 and max, iterations and the closed-loop real-time factor (simulated / wall time).
 //   build-*/mpc_bench --benchmark_counters_tabular=true
 // Targets (brief): horizontal p=15 <= 3 ms, 3-D p=10 <= 5 ms, 6-DOF p=20 <= 10 ms median,
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "control/mpc/mpc_controller.h"
-#include "engine/plant/plant.h"
+#include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
 
@@ -24,41 +24,12 @@ void ClosedLoop(benchmark::State& state, const std::string& world_file, double s
   std::map<std::string, double> mpc;
   double wall = 0.0, simulated = 0.0;
   for (auto _ : state) {
-    std::unique_ptr<Controller> controller = MakeMpcController(world);
-    Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
-    const int substeps =
-        static_cast<int>(std::lround(world.spec.controller.period * world.spec.physics.rate));
-    ObstacleStates obstacles;
-    for (size_t i = 0; i < world.spec.obstacles.size(); ++i) {
-      ObstacleState o;
-      o.id = static_cast<int>(i);
-      std::visit(
-          [&o](const auto& s) {
-            if constexpr (requires { s.center; }) o.center = s.center;
-          },
-          world.spec.obstacles[i]);
-      obstacles.push_back(o);
-    }
+    Simulation simulation(world, MakeMpcController(world));
     const auto start = std::chrono::steady_clock::now();
-    while (plant.time() < seconds) {
-      ControlRequest request;
-      request.t = plant.time();
-      request.measured = plant.State();
-      request.applied = plant.Actuators();
-      request.obstacles = &obstacles;
-      plant.SetCommand(controller->Compute(request).command);
-      plant.Advance(substeps);
-      if (world.spec.mission.goal &&
-          (plant.State().position - world.spec.mission.goal->position).norm() <
-              world.spec.mission.goal->tolerance) {
-        break;
-      }
-    }
+    simulation.AdvanceTo(seconds);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    simulated += plant.time();
-    std::map<std::string, std::map<std::string, double>> metrics;
-    controller->ReportMetrics(&metrics);
-    mpc = metrics["mpc"];
+    simulated += simulation.time();
+    mpc = simulation.Finish().controller_metrics.at("mpc");
   }
   state.counters["solve_ms_median"] = mpc["solve_ms.median"];
   state.counters["solve_ms_p95"] = mpc["solve_ms.p95"];

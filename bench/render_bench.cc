@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/record/csv_writer.h"
+#include "engine/record/run_schema.h"
 #include "render/camera.h"
 #include "render/gl_context.h"
 #include "render/gl_drawer.h"
@@ -35,13 +37,13 @@ World ShowcaseWorld() {
   spec.environment.seabed_depth = 15.0;
   for (int i = 0; i < 4; ++i) {
     EllipsoidSpec rock;
-    rock.center = Vec3(15.0 + 18.0 * i, (i % 2 ? 3.0 : -3.0), 6.0);
+    rock.position = Vec3(15.0 + 18.0 * i, (i % 2 ? 3.0 : -3.0), 6.0);
     rock.radii = Vec3(3.0, 2.0, 2.0);
     spec.obstacles.push_back(rock);
   }
   for (int i = 0; i < 2; ++i) {
     CylinderSpec pillar;
-    pillar.center = Vec3(30.0 + 30.0 * i, (i ? -6.0 : 6.0), 9.0);
+    pillar.position = Vec3(30.0 + 30.0 * i, (i ? -6.0 : 6.0), 9.0);
     pillar.radii = Eigen::Vector2d(1.5, 1.5);
     pillar.height = 12.0;
     spec.obstacles.push_back(pillar);
@@ -63,7 +65,7 @@ fs::path WriteShowcaseRun() {
       constraints(dir / "constraints.csv");
   trajectory << "t,x,y,z,phi,theta,psi,u,v,w,p,q,r,thrust,rudder,stern,clearance_m\n";
   plan << "t,stage,x,y,z\n";
-  constraints << "t,obstacle,shape,cx,cy,cz,ax,ay,az\n";
+  constraints << CsvHeader(run_schema::kConstraintColumns);
   for (int i = 0; i <= static_cast<int>(kDuration * 20); ++i) {
     const double t = i / 20.0, x = 1.5 * t, y = 4.0 * std::sin(0.2 * t);
     const double psi = std::atan2(0.8 * std::cos(0.2 * t), 1.5);

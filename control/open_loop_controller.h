@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "control/controller.h"
+#include "engine/sim/controller.h"
 #include "engine/spec/world_spec.h"
 
 namespace auvsim {

@@ -3,7 +3,7 @@
 
 #include <map>
 
-#include "engine/run/run_files.h"
+#include "engine/record/run_schema.h"
 #include "engine/spec/load_world.h"
 #include "render/plots.h"
 
@@ -18,7 +18,7 @@ std::vector<std::filesystem::path> PlotRuns(const std::vector<std::filesystem::p
   std::map<std::string, int> label_uses;
   for (const std::filesystem::path& dir : run_dirs) {
     records.push_back(ReadRunRecord(dir));
-    specs.push_back(LoadWorldFile(dir / run_files::kResolvedWorld).spec);
+    specs.push_back(LoadWorldFile(dir / run_schema::kResolvedWorldFile).spec);
     std::string label = std::filesystem::absolute(dir).lexically_normal().filename().string();
     if (label.empty()) label = std::filesystem::absolute(dir).parent_path().filename().string();
     if (const int uses = label_uses[label]++; uses > 0)

@@ -180,8 +180,8 @@ Footprint FootprintOf(const ObstacleSpec& obstacle, const Vec3& center) {
 }
 
 Vec3 SpecCenter(const ObstacleSpec& obstacle) {
-  if (const auto* e = std::get_if<EllipsoidSpec>(&obstacle)) return e->center;
-  if (const auto* c = std::get_if<CylinderSpec>(&obstacle)) return c->center;
+  if (const auto* e = std::get_if<EllipsoidSpec>(&obstacle)) return e->position;
+  if (const auto* c = std::get_if<CylinderSpec>(&obstacle)) return c->position;
   return std::get<MeshSpec>(obstacle).position;
 }
 
@@ -205,8 +205,8 @@ void DrawTopViewExtras(const RunRecord& record, const WorldSpec& spec, Range* x,
     const Vec3 start = SpecCenter(spec.obstacles[i]);
     std::vector<Vec3> centers = {start};
     if (const auto it = record.obstacle_tracks.find(static_cast<int>(i));
-        it != record.obstacle_tracks.end() && !it->second.centers.empty()) {
-      centers = it->second.centers;
+        it != record.obstacle_tracks.end() && !it->second.positions.empty()) {
+      centers = it->second.positions;
     }
     const Footprint first = FootprintOf(spec.obstacles[i], centers.front());
     const Footprint last = FootprintOf(spec.obstacles[i], centers.back());

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "engine/spec/world_spec.h"
-#include "render/run_record.h"
+#include "engine/record/run_record.h"
 
 namespace auvsim {
 

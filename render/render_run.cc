@@ -10,7 +10,7 @@
 #include "render/gl_drawer.h"
 #include "render/plots.h"
 #include "render/png_writer_pool.h"
-#include "render/run_record.h"
+#include "engine/record/run_record.h"
 #include "render/video_encoder.h"
 
 namespace auvsim {

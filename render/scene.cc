@@ -148,10 +148,10 @@ SceneBuilder::SceneBuilder(const World& world, const RunRecord& record, SceneOpt
     Vec3 half = Vec3::Zero(), spec_center = Vec3::Zero();
     if (const auto* e = std::get_if<EllipsoidSpec>(&obstacle)) {
       half = e->radii;
-      spec_center = e->center;
+      spec_center = e->position;
     } else if (const auto* c = std::get_if<CylinderSpec>(&obstacle)) {
       half = Vec3(c->radii.x(), c->radii.y(), 0.5 * c->height);
-      spec_center = c->center;
+      spec_center = c->position;
     } else if (const auto* m = std::get_if<MeshSpec>(&obstacle)) {
       spec_center = m->position;
       if (i < world.meshes.size() && world.meshes[i]) {
@@ -163,7 +163,7 @@ SceneBuilder::SceneBuilder(const World& world, const RunRecord& record, SceneOpt
     }
     extend(spec_center, half);
     if (it != record.obstacle_tracks.end()) {
-      for (const Vec3& c : it->second.centers) extend(c, half);
+      for (const Vec3& c : it->second.positions) extend(c, half);
     }
   }
 }
@@ -230,17 +230,17 @@ void SceneBuilder::AddObstacles(double time, Scene* scene) const {
     const int id = static_cast<int>(i);
     if (const auto* e = std::get_if<EllipsoidSpec>(&obstacle)) {
       scene->meshes.push_back({primitives_.sphere,
-                               ScaledAt(record_.ObstacleCenterAt(id, time, e->center), e->radii),
+                               ScaledAt(record_.ObstaclePositionAt(id, time, e->position), e->radii),
                                kObstacleColor, Material::kLit});
     } else if (const auto* c = std::get_if<CylinderSpec>(&obstacle)) {
       scene->meshes.push_back({primitives_.cylinder,
-                               ScaledAt(record_.ObstacleCenterAt(id, time, c->center),
+                               ScaledAt(record_.ObstaclePositionAt(id, time, c->position),
                                         Vec3(c->radii.x(), c->radii.y(), c->height)),
                                kObstacleColor, Material::kLit});
     } else if (const auto* m = std::get_if<MeshSpec>(&obstacle)) {
       if (i >= world_.meshes.size() || !world_.meshes[i]) continue;  // not loaded: nothing to draw
       scene->meshes.push_back(
-          {world_.meshes[i], Pose(record_.ObstacleCenterAt(id, time, m->position), m->orientation),
+          {world_.meshes[i], Pose(record_.ObstaclePositionAt(id, time, m->position), m->orientation),
            kMeshObstacleColor, Material::kLit});
     }
   }

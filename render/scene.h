@@ -10,7 +10,7 @@
 #include "engine/geometry/myring_hull.h"
 #include "engine/geometry/triangle_mesh.h"
 #include "engine/world/world.h"
-#include "render/run_record.h"
+#include "engine/record/run_record.h"
 
 namespace auvsim {
 

@@ -1,25 +1,41 @@
-# One test executable per room; every TEST becomes its own ctest entry.
+# The test tree mirrors the rooms: one test executable per room (the spec gets its own, as its
+# library stands alone); every TEST becomes its own ctest entry, labelled by its folder.
 include(GoogleTest)
 
-function(auvsim_room_tests name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cc ${dir}/support/*.cc)
+# Helpers shared by several rooms' tests (a synthetic run folder and its world).
+file(GLOB support_sources CONFIGURE_DEPENDS support/*.cc)
+add_library(auvsim_test_support STATIC ${support_sources})
+target_link_libraries(auvsim_test_support PUBLIC auvsim_engine GTest::gtest)
+target_include_directories(auvsim_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(auvsim_test_support PRIVATE
+  AUVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUVSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+function(auvsim_room_tests name)
+  cmake_parse_arguments(ARG "" "" "DIRS;LINK" ${ARGN})
+  set(sources "")
+  foreach(dir IN LISTS ARG_DIRS)
+    file(GLOB found CONFIGURE_DEPENDS ${dir}/*_test.cc ${dir}/support/*.cc)
+    list(APPEND sources ${found})
+  endforeach()
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     AUVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUVSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS ${dir} DISCOVERY_TIMEOUT 60)
+    PROPERTIES LABELS ${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-auvsim_room_tests(spec_tests spec auvsim_spec)
-auvsim_room_tests(engine_tests engine auvsim_engine)
-auvsim_room_tests(control_tests control auvsim_control)
-auvsim_room_tests(render_tests render auvsim_render)
-auvsim_room_tests(run_tests run auvsim_run)
+auvsim_room_tests(spec_tests DIRS engine/spec LINK auvsim_spec)
+auvsim_room_tests(engine_tests
+  DIRS engine/plant engine/geometry engine/world engine/collision engine/record engine/sim
+  LINK auvsim_engine auvsim_test_support)
+auvsim_room_tests(control_tests DIRS control LINK auvsim_control)
+auvsim_room_tests(render_tests DIRS render LINK auvsim_render auvsim_test_support)
+auvsim_room_tests(app_tests DIRS app LINK auvsim_app)
 
 # Every shipped world runs headless; any unmet expectation (collision, goal, error bound) fails.
 file(GLOB_RECURSE world_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.yaml)
@@ -35,11 +51,15 @@ foreach(world IN LISTS world_files)
 endforeach()
 
 # The end-to-end tests drive the auvsim binary.
-if(TARGET run_tests)
-  add_dependencies(run_tests auvsim)
+if(TARGET app_tests)
+  add_dependencies(app_tests auvsim)
 endif()
 
 # The committed meshes are exactly what the deterministic generator makes.
 add_test(NAME assets/reproducible
   COMMAND sh -c "rm -rf '${PROJECT_BINARY_DIR}/assets_check' && mkdir -p '${PROJECT_BINARY_DIR}/assets_check' && '$<TARGET_FILE:generate_assets>' '${PROJECT_BINARY_DIR}/assets_check' && for f in '${PROJECT_BINARY_DIR}'/assets_check/*.obj; do cmp \"$f\" '${PROJECT_SOURCE_DIR}/assets/'\"$(basename $f)\" || exit 1; done")
 set_tests_properties(assets/reproducible PROPERTIES LABELS assets)
+
+# No include runs back up the layers drawn in ARCHITECTURE.md.
+add_test(NAME layers/includes COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers/includes PROPERTIES LABELS layers)

@@ -14,6 +14,7 @@
 #include "control/gp/residual_training.h"
 #include "control/mpc/mpc_controller.h"
 #include "engine/world/world.h"
+#include "engine/world/world_path.h"
 
 namespace auvsim {
 namespace {
@@ -24,15 +25,6 @@ std::string Joined(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& name : names) out += (out.empty() ? "" : " ") + name;
   return out;
-}
-
-std::filesystem::path ResolveModelPath(const World& world, const std::string& path) {
-  const std::filesystem::path given(path);
-  if (given.is_relative() && !world.file.empty()) {
-    const std::filesystem::path beside = world.file.parent_path() / given;
-    if (std::filesystem::exists(beside)) return beside;
-  }
-  return given;
 }
 
 double Median(std::vector<double> values) {
@@ -244,12 +236,13 @@ ResidualGp ObtainResidualGp(const World& world) {
   const ControllerSpec& controller = world.spec.controller;
   ResidualGp out;
   if (!controller.gp.model.empty()) {
-    const std::filesystem::path path = ResolveModelPath(world, controller.gp.model);
-    const std::string source = "controller.gp.model '" + path.string() + "'";
+    std::string source = "controller.gp.model '" + controller.gp.model + "'";
     GpModel model;
     try {
+      const std::filesystem::path path = ResolveWorldRelativePath(controller.gp.model, world.file);
+      source = "controller.gp.model '" + path.string() + "'";
       model = LoadGpModel(path.string());
-    } catch (const GpError& e) {
+    } catch (const std::exception& e) {
       throw std::runtime_error(source + " does not load: " + e.what());
     }
     CheckResidualLayout(model, controller.mpc.model, source);

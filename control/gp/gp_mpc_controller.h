@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "control/controller.h"
+#include "engine/sim/controller.h"
 #include "control/gp/gp_model.h"
 
 namespace auvsim {

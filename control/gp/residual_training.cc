@@ -15,8 +15,7 @@
 #include "control/models/model_state.h"
 #include "control/models/tracking_inversion.h"
 #include "control/models/tracking_model.h"
-#include "engine/plant/measurement_noise.h"
-#include "engine/plant/plant.h"
+#include "engine/sim/simulation.h"
 #include "engine/world/world.h"
 
 namespace auvsim {
@@ -215,17 +214,21 @@ ResidualDataSet CollectResidualData(const World& world, const GpSpec& gp,
   const Exciter excite = MakeExciter(world);
   const WorldSpec& spec = world.spec;
   const double period = spec.controller.period;
-  const int substeps = std::max(1, static_cast<int>(std::lround(period * spec.physics.rate)));
   const int steps = static_cast<int>(gp.excitation_duration / period);
   if (steps < 2) throw std::runtime_error("gp.excitation_duration is shorter than two periods");
 
-  Plant plant(spec.vehicle, spec.environment, spec.physics, spec.noise.seed + excitation.seed);
-  MeasurementNoise noise(spec.noise.measurement_variance, spec.noise.seed + excitation.seed + 1);
+  SimulationOptions options;
+  options.duration = steps * period;
+  options.stop_at_goal = false;
+  options.record = false;
+  Simulation simulation(world, nullptr, options);
+  simulation.Reset(
+      SimulationSeeds{spec.noise.seed + excitation.seed, spec.noise.seed + excitation.seed + 1});
   std::mt19937 generator(excitation.seed);
 
   double hold_until = -1.0;
   std::vector<Eigen::VectorXd> rows_in, rows_out;
-  VehicleState measured = noise.Apply(plant.State());
+  VehicleState measured = simulation.measured_state();
   for (int k = 0; k < steps; ++k) {
     const double t = k * period;
     const bool draw = t >= hold_until;
@@ -234,9 +237,11 @@ ResidualDataSet CollectResidualData(const World& world, const GpSpec& gp,
       hold_until = t + excitation.min_hold +
                    SeededUniform(&generator) * (excitation.max_hold - excitation.min_hold);
     }
-    plant.SetCommand(e.command);
-    plant.Advance(substeps);
-    const VehicleState next_measured = noise.Apply(plant.State());
+    simulation.Step(e.command);
+    if (!simulation.metrics().fault.empty()) {
+      throw std::runtime_error("GP excitation: " + simulation.metrics().fault);
+    }
+    const VehicleState next_measured = simulation.measured_state();
     Eigen::VectorXd z, d;
     sampler.Sample(measured, e.model_input, next_measured, &z, &d);
     rows_in.push_back(z);

@@ -188,7 +188,7 @@ MpcController::MpcController(const World& world, std::shared_ptr<const ResidualG
       const Eigen::VectorXd r = InflateEllipsoid(e->radii, grow);
       o.radii = Vec3(r[0], r[1], r[2]);
       o.planar = kind_ == ModelKind::kHorizontal;  // equatorial ellipse of the inflated body
-      o.static_center = e->center;
+      o.static_center = e->position;
       o.motion_velocity = e->motion.velocity;
       o.trigger_distance = e->motion.trigger_distance;
     } else if (const auto* c = std::get_if<CylinderSpec>(&spec)) {
@@ -197,7 +197,7 @@ MpcController::MpcController(const World& world, std::shared_ptr<const ResidualG
       const Eigen::VectorXd r = InflateEllipsoid(c->radii, grow);
       o.radii = Vec3(r[0], r[1], 0.5 * c->height + grow);
       o.planar = true;  // the infinite cylinder contains the finite one: conservative
-      o.static_center = c->center;
+      o.static_center = c->position;
       o.motion_velocity = c->motion.velocity;
       o.trigger_distance = c->motion.trigger_distance;
     } else if (const auto* m = std::get_if<MeshSpec>(&spec)) {
@@ -339,7 +339,7 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
   if (request.obstacles) {
     for (const ObstacleState& o : *request.obstacles) {
       if (o.id < 0 || o.id >= static_cast<int>(obstacles_.size())) continue;
-      centers[o.id] = o.center;
+      centers[o.id] = o.position;
       velocities[o.id] = o.velocity;
       may_trigger[o.id] = !o.moving && !o.finished && o.motion_velocity.squaredNorm() > 0.0;
     }

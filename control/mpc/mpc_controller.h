@@ -11,7 +11,7 @@
 
 #include <memory>
 
-#include "control/controller.h"
+#include "engine/sim/controller.h"
 
 namespace auvsim {
 

@@ -1,3 +1,4 @@
+#include "engine/record/run_schema.h"
 #include "engine/spec/validate.h"
 
 #include <cmath>
@@ -86,14 +87,14 @@ class Validator {
     for (size_t i = 0; i < spec_.obstacles.size(); ++i) {
       const std::string name = "obstacles[" + std::to_string(i) + "]";
       if (const auto* e = std::get_if<EllipsoidSpec>(&spec_.obstacles[i])) {
-        if (((p - e->center).array() / e->radii.array()).matrix().squaredNorm() <= 1.0) {
-          return name + " (ellipsoid at " + Vector(e->center) + ", radii " + Vector(e->radii) + ")";
+        if (((p - e->position).array() / e->radii.array()).matrix().squaredNorm() <= 1.0) {
+          return name + " (ellipsoid at " + Vector(e->position) + ", radii " + Vector(e->radii) + ")";
         }
       } else if (const auto* c = std::get_if<CylinderSpec>(&spec_.obstacles[i])) {
-        const double dx = (p.x() - c->center.x()) / c->radii.x();
-        const double dy = (p.y() - c->center.y()) / c->radii.y();
-        if (dx * dx + dy * dy <= 1.0 && std::abs(p.z() - c->center.z()) <= c->height / 2) {
-          return name + " (cylinder at " + Vector(c->center) + ")";
+        const double dx = (p.x() - c->position.x()) / c->radii.x();
+        const double dy = (p.y() - c->position.y()) / c->radii.y();
+        if (dx * dx + dy * dy <= 1.0 && std::abs(p.z() - c->position.z()) <= c->height / 2) {
+          return name + " (cylinder at " + Vector(c->position) + ")";
         }
       }
     }
@@ -203,20 +204,10 @@ class Validator {
     }
   }
 
-  // The columns trajectory.csv will have for this world (engine/run/run_files.h).
+  // The columns trajectory.csv will have for this world.
   std::vector<std::string_view> RecordedColumns() const {
-    std::vector<std::string_view> columns{"t", "x", "y", "z", "phi", "theta", "psi",
-                                          "u", "v", "w", "p", "q",   "r"};
-    if (spec_.vehicle.actuation.kind == "fully_actuated") {
-      columns.insert(columns.end(), {"tau_x", "tau_y", "tau_z", "tau_k", "tau_m", "tau_n"});
-    } else {
-      columns.insert(columns.end(), {"thrust", "rudder", "stern"});
-    }
-    columns.push_back("clearance_m");
-    if (spec_.mission.reference.kind != "none") {
-      columns.insert(columns.end(), {"ref_x", "ref_y", "ref_z"});
-    }
-    return columns;
+    return run_schema::TrajectoryColumns(spec_.vehicle.actuation.kind == "fully_actuated",
+                                         spec_.mission.reference.kind != "none");
   }
 
   void CheckExpectations() const {

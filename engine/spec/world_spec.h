@@ -185,30 +185,30 @@ struct MotionSpec {
 
 struct EllipsoidSpec {
   static constexpr const char* kKey = "ellipsoid";
-  Vec3 center = Vec3::Zero();
+  Vec3 position = Vec3::Zero();  // NED centre
   Vec3 radii = Vec3::Ones();  // semi-axes along NED x, y, z
   MotionSpec motion;
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("center", &center);
+    a->Visit("position", &position);
     a->Visit("radii", &radii, check::Positive{});
     a->Visit("motion", &motion);
   }
 };
 
 // Vertical elliptic cylinder: the paper's 2-D ellipse (l along x, h along y) extruded over
-// `height`, centred at `center` (so it spans z in center.z +- height/2).
+// `height`, centred at `position` (so it spans z in position.z +- height/2).
 struct CylinderSpec {
   static constexpr const char* kKey = "cylinder";
-  Vec3 center = Vec3::Zero();
+  Vec3 position = Vec3::Zero();  // NED centre
   Eigen::Vector2d radii = Eigen::Vector2d::Ones();
   double height = 10.0;
   MotionSpec motion;
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("center", &center);
+    a->Visit("position", &position);
     a->Visit("radii", &radii, check::Positive{});
     a->Visit("height", &height, check::Positive{});
     a->Visit("motion", &motion);
@@ -218,7 +218,7 @@ struct CylinderSpec {
 struct MeshSpec {
   static constexpr const char* kKey = "mesh";
   std::string file;                 // relative to the world file's folder, or to the project root
-  Vec3 position = Vec3::Zero();     // NED
+  Vec3 position = Vec3::Zero();     // NED origin of the mesh's frame
   Vec3 orientation = Vec3::Zero();  // zyx Euler (roll, pitch, yaw)
   Vec3 scale = Vec3::Ones();
   MotionSpec motion;

@@ -7,22 +7,15 @@ namespace {
 
 struct InitialPose {
   ObstacleKind kind;
-  Vec3 center;
+  Vec3 position;
   MotionSpec motion;
 };
 
 InitialPose PoseOf(const ObstacleSpec& obstacle) {
+  constexpr ObstacleKind kKinds[] = {ObstacleKind::kEllipsoid, ObstacleKind::kCylinder,
+                                     ObstacleKind::kMesh};
   return std::visit(
-      [](const auto& o) -> InitialPose {
-        using T = std::decay_t<decltype(o)>;
-        if constexpr (std::is_same_v<T, EllipsoidSpec>) {
-          return {ObstacleKind::kEllipsoid, o.center, o.motion};
-        } else if constexpr (std::is_same_v<T, CylinderSpec>) {
-          return {ObstacleKind::kCylinder, o.center, o.motion};
-        } else {
-          return {ObstacleKind::kMesh, o.position, o.motion};
-        }
-      },
+      [&](const auto& o) { return InitialPose{kKinds[obstacle.index()], o.position, o.motion}; },
       obstacle);
 }
 
@@ -34,7 +27,7 @@ ObstacleMotion::ObstacleMotion(const WorldSpec& spec) {
     ObstacleState state;
     state.id = static_cast<int>(i);
     state.kind = pose.kind;
-    state.center = pose.center;
+    state.position = pose.position;
     state.motion_velocity = pose.motion.velocity;
     const bool has_motion = pose.motion.velocity.squaredNorm() > 0.0;
     any_motion_ = any_motion_ || has_motion;
@@ -55,14 +48,14 @@ void ObstacleMotion::Advance(double dt, const VehicleState& vehicle) {
     ObstacleState& s = states_[i];
     const MotionSpec& m = motions_[i];
     if (s.finished || s.motion_velocity.squaredNorm() == 0.0) continue;
-    const Vec3 to_obstacle = s.center - vehicle.position;
+    const Vec3 to_obstacle = s.position - vehicle.position;
     if (!s.moving && to_obstacle.norm() < m.trigger_distance) s.moving = true;
     if (s.moving && m.stop == "passed" && to_obstacle.dot(heading) < 0.0) {
       s.moving = false;
       s.finished = true;
     }
     s.velocity = s.moving ? s.motion_velocity : Vec3::Zero();
-    s.center += s.velocity * dt;
+    s.position += s.velocity * dt;
   }
 }
 

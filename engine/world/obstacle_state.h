@@ -13,7 +13,7 @@ enum class ObstacleKind { kEllipsoid, kCylinder, kMesh };
 struct ObstacleState {
   int id = 0;  // index in WorldSpec::obstacles
   ObstacleKind kind = ObstacleKind::kEllipsoid;
-  Vec3 center = Vec3::Zero();           // ellipsoid/cylinder centre, or the mesh's current position
+  Vec3 position = Vec3::Zero();         // now: ellipsoid/cylinder centre, mesh frame origin
   Vec3 velocity = Vec3::Zero();         // NED velocity now (zero when not moving)
   Vec3 motion_velocity = Vec3::Zero();  // velocity it moves with once triggered
   bool moving = false;

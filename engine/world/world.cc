@@ -4,24 +4,9 @@
 #include <string>
 
 #include "engine/geometry/mesh_loader.h"
+#include "engine/world/world_path.h"
 
 namespace auvsim {
-namespace {
-
-// A mesh path is looked up beside the world file first, then from the current directory.
-// The resolved world keeps the absolute path so world.resolved.yaml loads from anywhere.
-std::filesystem::path ResolveMeshPath(const std::string& file,
-                                      const std::filesystem::path& world_file) {
-  const std::filesystem::path path(file);
-  if (path.is_absolute()) return path;
-  const std::filesystem::path beside = world_file.parent_path() / path;
-  if (!world_file.empty() && std::filesystem::exists(beside)) {
-    return std::filesystem::absolute(beside).lexically_normal();
-  }
-  return std::filesystem::absolute(path).lexically_normal();
-}
-
-}  // namespace
 
 World CompileWorld(const LoadedWorld& loaded) {
   World world;
@@ -33,14 +18,15 @@ World CompileWorld(const LoadedWorld& loaded) {
     auto* mesh = std::get_if<MeshSpec>(&world.spec.obstacles[i]);
     if (mesh == nullptr) continue;
     const std::string key = "obstacles[" + std::to_string(i) + "].mesh.file";
-    const std::filesystem::path path = ResolveMeshPath(mesh->file, loaded.file);
     try {
+      // The resolved world keeps the absolute path so world.resolved.yaml loads from anywhere.
+      const std::filesystem::path path = ResolveWorldRelativePath(mesh->file, loaded.file);
       world.meshes[i] = LoadTriangleMesh(path, mesh->scale);
+      mesh->file = path.string();
     } catch (const std::exception& e) {
       throw SpecError(loaded.locations.Find(key), key,
                       std::string("expected a readable, non-empty mesh, got ") + e.what());
     }
-    mesh->file = path.string();
   }
   return world;
 }

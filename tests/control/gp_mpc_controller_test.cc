@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/controller.h"
+#include "engine/sim/controller.h"
 #include "control/depth_autopilot.h"
 #include "control/gp/gp_model_io.h"
 #include "control/gp/gp_mpc_controller.h"
@@ -18,8 +18,8 @@
 #include "control/gp/seeded_uniform.h"
 #include "control/models/horizontal_model.h"
 #include "control/models/model_coefficients.h"
-#include "engine/plant/measurement_noise.h"
 #include "engine/plant/plant.h"
+#include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
 
@@ -27,10 +27,7 @@ namespace auvsim {
 namespace {
 
 World LoadWorld(const std::string& relative, const std::vector<std::string>& overrides = {}) {
-  World world;
-  world.file = std::filesystem::path(AUVSIM_SOURCE_DIR) / relative;
-  world.spec = LoadWorldFile(world.file, overrides).spec;
-  return world;
+  return CompileWorld(LoadWorldFile(std::filesystem::path(AUVSIM_SOURCE_DIR) / relative, overrides));
 }
 
 struct Transition {
@@ -45,19 +42,25 @@ Eigen::VectorXd HorizontalState(const VehicleState& s) {
 
 // Random piecewise-constant thrust and rudder on `vehicle` (stern planes hold the depth), one
 // transition per 0.1 s period. `measured` adds the world's measurement noise to both states.
-std::vector<Transition> Excite(const WorldSpec& spec, const VehicleSpec& vehicle, double seconds,
+std::vector<Transition> Excite(const World& world, const VehicleSpec& vehicle, double seconds,
                                unsigned seed, bool measured) {
-  Plant plant(vehicle, spec.environment, spec.physics, seed);
-  MeasurementNoise noise(spec.noise.measurement_variance, seed + 1);
+  World plant_world = world;
+  plant_world.spec.vehicle = vehicle;
+  const WorldSpec& spec = plant_world.spec;
+  const double period = spec.controller.period;
+  SimulationOptions options;
+  options.duration = seconds + period;
+  options.stop_at_goal = false;
+  options.record = false;
+  Simulation simulation(plant_world, nullptr, options);
+  simulation.Reset(SimulationSeeds{seed, seed + 1});
   const ActuationSpec& a = vehicle.actuation;
   const DepthAutopilot autopilot(vehicle.initial.z, a.stern.min, a.stern.max);
-  const double period = spec.controller.period;
-  const int substeps = static_cast<int>(std::lround(period * spec.physics.rate));
   std::mt19937 generator(seed);
   Eigen::VectorXd u(2);
   double hold_until = -1.0;
-  auto observe = [&](const VehicleState& s) { return measured ? noise.Apply(s) : s; };
-  VehicleState now = observe(plant.State());
+  auto observe = [&] { return measured ? simulation.measured_state() : simulation.state(); };
+  VehicleState now = observe();
   std::vector<Transition> out;
   for (int k = 0; k * period < seconds; ++k) {
     if (k * period >= hold_until) {
@@ -65,10 +68,9 @@ std::vector<Transition> Excite(const WorldSpec& spec, const VehicleSpec& vehicle
           a.rudder.min + SeededUniform(&generator) * (a.rudder.max - a.rudder.min);
       hold_until = k * period + 2.0 + 6.0 * SeededUniform(&generator);
     }
-    plant.SetCommand((Eigen::VectorXd(3) << u, autopilot.SternPlane(now)).finished());
     const Eigen::VectorXd x = HorizontalState(now);
-    plant.Advance(substeps);
-    now = observe(plant.State());
+    simulation.Step((Eigen::VectorXd(3) << u, autopilot.SternPlane(now)).finished());
+    now = observe();
     out.push_back({x, u, HorizontalState(now)});
   }
   return out;
@@ -91,7 +93,7 @@ TEST(GpMpcPredictionTest, GpResidualPredictsAFouledPlantBetterThanTheNominalMode
       DensityScaled(spec.vehicle.coefficients, spec.environment.water_density),
       spec.controller.period);
 
-  const std::vector<Transition> train = Excite(spec, fouled, 120.0, 1, true);
+  const std::vector<Transition> train = Excite(world, fouled, 120.0, 1, true);
   const ResidualLayout layout = ResidualLayoutFor("horizontal");
   const int n = static_cast<int>(train.size());
   Eigen::MatrixXd z(n, 5), d(n, 3);
@@ -110,7 +112,7 @@ TEST(GpMpcPredictionTest, GpResidualPredictsAFouledPlantBetterThanTheNominalMode
                                                  layout.velocity_indices);
 
   Eigen::Vector3d nominal_sq = Eigen::Vector3d::Zero(), learned_sq = Eigen::Vector3d::Zero();
-  const std::vector<Transition> test = Excite(spec, fouled, 60.0, 7, false);
+  const std::vector<Transition> test = Excite(world, fouled, 60.0, 7, false);
   for (const Transition& t : test) {
     Eigen::VectorXd a(6), b(6);
     nominal.Step(t.x.data(), t.u.data(), a.data());
@@ -144,7 +146,7 @@ ControlRequest InitialRequest(const World& world) {
 
 TEST(GpMpcControllerTest, TrainsInRunSolvesAndReportsGpMetrics) {
   const World world = LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", kSmallGp);
-  std::unique_ptr<Controller> controller = MakeController(world);
+  std::unique_ptr<Controller> controller = MakeGpMpcController(world);
   const ControlResult result = controller->Compute(InitialRequest(world));
   ASSERT_EQ(result.command.size(), 3);
   EXPECT_TRUE(result.command.allFinite());
@@ -171,7 +173,7 @@ TEST(GpMpcControllerTest, LoadsAModelFileAndRejectsUnusableOnes) {
   std::vector<std::string> overrides = kSmallGp;
   overrides.push_back("controller.gp.model=" + good);
   const World world = LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", overrides);
-  std::unique_ptr<Controller> controller = MakeController(world);
+  std::unique_ptr<Controller> controller = MakeGpMpcController(world);
   EXPECT_TRUE(controller->Compute(InitialRequest(world)).command.allFinite());
   std::map<std::string, std::map<std::string, double>> metrics;
   controller->ReportMetrics(&metrics);
@@ -191,7 +193,7 @@ TEST(GpMpcControllerTest, LoadsAModelFileAndRejectsUnusableOnes) {
   SaveGpModel(TrainGpModel(z, d, layout_3d.input_names, layout_3d.output_names, options), wrong);
   overrides.back() = "controller.gp.model=" + wrong;
   try {
-    MakeController(LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", overrides));
+    MakeGpMpcController(LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", overrides));
     ADD_FAILURE() << "a 3-D GP was accepted by the horizontal MPC";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("needs (u v r thrust rudder)"), std::string::npos)
@@ -200,7 +202,7 @@ TEST(GpMpcControllerTest, LoadsAModelFileAndRejectsUnusableOnes) {
 
   overrides.back() = "controller.gp.model=" + (dir / "missing.gp").string();
   try {
-    MakeController(LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", overrides));
+    MakeGpMpcController(LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", overrides));
     ADD_FAILURE() << "a missing model file was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("does not load"), std::string::npos) << e.what();
@@ -208,28 +210,18 @@ TEST(GpMpcControllerTest, LoadsAModelFileAndRejectsUnusableOnes) {
   std::filesystem::remove_all(dir);
 }
 
-// Closed loop on the world's plant for `steps` control periods (no measurement noise).
+// The world's closed loop for `steps` control periods (or until it is over).
 std::map<std::string, std::map<std::string, double>> RunClosedLoop(
     const World& world, int steps, std::vector<ControlResult>* results = nullptr) {
-  std::unique_ptr<Controller> controller = MakeController(world);
-  Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
-  const int substeps =
-      static_cast<int>(std::lround(world.spec.controller.period * world.spec.physics.rate));
-  ControlRequest request;
-  request.applied = Eigen::VectorXd::Zero(world.NumInputs());
-  for (int k = 0; k < steps; ++k) {
-    request.t = k * world.spec.controller.period;
-    request.measured = plant.State();
-    ControlResult result = controller->Compute(request);
-    EXPECT_TRUE(result.command.allFinite()) << "step " << k;
-    plant.SetCommand(result.command);
-    plant.Advance(substeps);
-    request.applied = result.command;
-    if (results) results->push_back(std::move(result));
+  Simulation simulation(world, MakeGpMpcController(world));
+  for (int k = 0; k < steps && !simulation.done(); ++k) {
+    simulation.Step();
+    EXPECT_TRUE(simulation.last_result().command.allFinite()) << "step " << k;
+    if (results) results->push_back(simulation.last_result());
   }
-  std::map<std::string, std::map<std::string, double>> metrics;
-  controller->ReportMetrics(&metrics);
-  return metrics;
+  const RunMetrics& metrics = simulation.Finish();
+  EXPECT_TRUE(metrics.fault.empty()) << metrics.fault;
+  return metrics.controller_metrics;
 }
 
 // The online update rebuilds the posterior on schedule from the run's own transitions.
@@ -334,7 +326,7 @@ TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeas
   const World world = LoadWorld("worlds/gp/track_spiral_gp_mpc.yaml",
                                 {"controller.gp.model=" + file, "vehicle.initial.u=1.55"});
   ASSERT_EQ(world.spec.controller.mpc.input_min[0], 0.0);  // no braking
-  std::unique_ptr<Controller> controller = MakeController(world);
+  std::unique_ptr<Controller> controller = MakeGpMpcController(world);
   ControlRequest request;
   request.measured =
       Plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1).State();

@@ -7,13 +7,13 @@
 #include <cmath>
 #include <string>
 
-#include "control/controller.h"
+#include "engine/sim/controller.h"
 #include "control/mpc/mpc_controller.h"
 #include "control/obstacles/inflation.h"
 #include "control/obstacles/mesh_constraints.h"
-#include "engine/geometry/clearance.h"
+#include "engine/collision/hull_clearance.h"
 #include "engine/geometry/pose.h"
-#include "engine/plant/plant.h"
+#include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
 
@@ -161,32 +161,18 @@ controller:
 physics: {rate: 200}
 )",
                                                    "mesh_closed_loop"));
-  std::unique_ptr<Controller> controller = MakeMpcController(world);
-  const ClearanceMonitor monitor(world);
-  Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
-  const int substeps =
-      static_cast<int>(std::lround(world.spec.controller.period * world.spec.physics.rate));
-  ObstacleStates obstacles(1);
-  obstacles[0].kind = ObstacleKind::kMesh;
-  obstacles[0].center = std::get<MeshSpec>(world.spec.obstacles[0]).position;
+  Simulation simulation(world, MakeMpcController(world));
+  const HullClearance clearance(world);
   double min_clearance = kInf;
-  bool goal = false, constrained = false;
-  while (plant.time() < world.spec.mission.duration && !goal) {
-    const VehicleState s = plant.State();
-    min_clearance = std::min(min_clearance, monitor.Measure(s, obstacles).clearance);
-    goal = (s.position - world.spec.mission.goal->position).norm() <
-           world.spec.mission.goal->tolerance;
-    ControlRequest request;
-    request.t = plant.time();
-    request.measured = s;
-    request.applied = plant.Actuators();
-    request.obstacles = &obstacles;
-    const ControlResult result = controller->Compute(request);
-    ASSERT_TRUE(result.command.allFinite());
-    constrained = constrained || !result.constraints.empty();
-    plant.SetCommand(result.command);
-    plant.Advance(substeps);
+  bool constrained = false;
+  while (!simulation.done()) {
+    min_clearance = std::min(
+        min_clearance, clearance.Measure(simulation.state(), simulation.obstacles()).clearance);
+    simulation.Step();
+    ASSERT_TRUE(simulation.last_result().command.allFinite());
+    constrained = constrained || !simulation.last_result().constraints.empty();
   }
+  const bool goal = simulation.goal_reached();
   EXPECT_TRUE(goal);
   EXPECT_TRUE(constrained);
   EXPECT_GT(min_clearance, 0.0);

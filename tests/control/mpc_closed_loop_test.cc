@@ -1,16 +1,17 @@
-// The MPC controller in closed loop with the 6-DOF plant (engine/plant/plant.h), without the
-// run loop: avoidance with the real hull (every sampled hull-surface point stays outside the
+// The MPC controller on the closed loop (engine/sim/simulation.h) with checks of its own:
+// avoidance with the real hull (every sampled hull-surface point stays outside the
 // uninflated obstacle), goal reached, tracking, and failure handling.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include <Eigen/Geometry>
 
 #include "control/mpc/mpc_controller.h"
-#include "engine/plant/plant.h"
+#include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
 
@@ -45,38 +46,22 @@ std::vector<Vec3> HullPoints(const HullSpec& hull) {
 
 double ObstacleLevel(const ObstacleSpec& spec, const Vec3& p) {
   if (const auto* e = std::get_if<EllipsoidSpec>(&spec)) {
-    return ((p - e->center).array() / e->radii.array()).square().sum();
+    return ((p - e->position).array() / e->radii.array()).square().sum();
   }
   const auto& c = std::get<CylinderSpec>(spec);
-  if (std::abs(p.z() - c.center.z()) > 0.5 * c.height) return 1e9;
-  const Eigen::Vector2d d = (p - c.center).head<2>();
+  if (std::abs(p.z() - c.position.z()) > 0.5 * c.height) return 1e9;
+  const Eigen::Vector2d d = (p - c.position).head<2>();
   return (d.array() / c.radii.array()).square().sum();
 }
 
 LoopResult RunLoop(const std::string& yaml) {
   const LoadedWorld loaded = LoadWorldString(yaml, "closed_loop_test");
   const World world = CompileWorld(loaded);
-  std::unique_ptr<Controller> controller = MakeMpcController(world);
-  Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
-  const int substeps =
-      static_cast<int>(std::lround(world.spec.controller.period * world.spec.physics.rate));
+  Simulation simulation(world, MakeMpcController(world));
   const std::vector<Vec3> hull = HullPoints(world.spec.vehicle.hull);
-  ObstacleStates obstacles;
-  for (size_t i = 0; i < world.spec.obstacles.size(); ++i) {
-    ObstacleState o;
-    o.id = static_cast<int>(i);
-    std::visit(
-        [&o](const auto& s) {
-          if constexpr (requires { s.center; }) o.center = s.center;
-        },
-        world.spec.obstacles[i]);
-    obstacles.push_back(o);
-  }
   LoopResult out;
-  double error_sum = 0.0;
-  int error_count = 0;
-  while (plant.time() < world.spec.mission.duration) {
-    const VehicleState s = plant.State();
+  while (true) {
+    const VehicleState& s = simulation.state();
     const Eigen::Matrix3d R = (Eigen::AngleAxisd(s.euler.z(), Vec3::UnitZ()) *
                                Eigen::AngleAxisd(s.euler.y(), Vec3::UnitY()) *
                                Eigen::AngleAxisd(s.euler.x(), Vec3::UnitX()))
@@ -85,31 +70,20 @@ LoopResult RunLoop(const std::string& yaml) {
       for (const Vec3& h : hull)
         out.min_level = std::min(out.min_level, ObstacleLevel(o, s.position + R * h));
     }
-    if (world.spec.mission.goal && (s.position - world.spec.mission.goal->position).norm() <
-                                       world.spec.mission.goal->tolerance) {
-      out.goal_reached = true;
-      out.goal_time = plant.time();
-      break;
-    }
-    if (world.reference.active() && plant.time() >= world.spec.mission.tracking_window_start) {
-      error_sum += (s.position - world.reference.Position(plant.time())).norm();
-      ++error_count;
-    }
-    ControlRequest request;
-    request.t = plant.time();
-    request.measured = s;
-    request.applied = plant.Actuators();
-    request.obstacles = &obstacles;
-    const ControlResult result = controller->Compute(request);
-    out.commands_finite = out.commands_finite && result.command.allFinite();
-    plant.SetCommand(result.command);
-    plant.Advance(substeps);
-    for (const std::string& line : controller->DrainLog()) out.log.push_back(line);
+    if (simulation.done()) break;
+    simulation.Step();
+    out.commands_finite = out.commands_finite && simulation.last_result().command.allFinite();
   }
-  std::map<std::string, std::map<std::string, double>> metrics;
-  controller->ReportMetrics(&metrics);
-  out.mpc = metrics["mpc"];
-  out.mean_tracking_error = error_count ? error_sum / error_count : 0.0;
+  const RunMetrics& metrics = simulation.Finish();
+  EXPECT_TRUE(metrics.fault.empty()) << metrics.fault;
+  out.goal_reached = metrics.goal_reached.value_or(false);
+  out.goal_time = metrics.time_to_goal_s.value_or(0.0);
+  out.mpc = metrics.controller_metrics.at("mpc");
+  out.mean_tracking_error = metrics.tracking_error_mean_m.value_or(0.0);
+  std::istringstream log(simulation.log());
+  for (std::string line; std::getline(log, line);) {
+    if (line.find("mpc") != std::string::npos) out.log.push_back(line);  // the controller's
+  }
   return out;
 }
 
@@ -122,7 +96,7 @@ vehicle:
     rudder: {min: -0.5236, max: 0.5236}
   initial: {x: 0, y: 0, z: 5, u: 1.5}
 obstacles:
-  - cylinder: {center: [15, 0.3, 5], radii: [1.0, 2.0], height: 10}
+  - cylinder: {position: [15, 0.3, 5], radii: [1.0, 2.0], height: 10}
 mission:
   duration: 45
   goal: {position: [30, 0, 5], tolerance: 1.0}
@@ -168,7 +142,7 @@ vehicle:
     stern: {min: -0.5236, max: 0.5236}
   initial: {x: 0, y: 0, z: 2, u: 1.5}
 obstacles:
-  - ellipsoid: {center: [14, 1, 6], radii: [2, 2, 2]}
+  - ellipsoid: {position: [14, 1, 6], radii: [2, 2, 2]}
 mission:
   duration: 60
   goal: {position: [30, 2, 10], tolerance: 1.0}

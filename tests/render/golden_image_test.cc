@@ -20,7 +20,7 @@
 #include "render/gl_drawer.h"
 #include "render/image.h"
 #include "render/scene.h"
-#include "tests/render/support/run_fixture.h"
+#include "tests/support/run_fixture.h"
 
 namespace auvsim {
 namespace {

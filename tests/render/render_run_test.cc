@@ -10,7 +10,7 @@
 #include "render/gl_context.h"
 #include "render/image.h"
 #include "render/plots.h"
-#include "tests/render/support/run_fixture.h"
+#include "tests/support/run_fixture.h"
 
 namespace auvsim {
 namespace {

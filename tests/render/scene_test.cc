@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "render/camera.h"
-#include "tests/render/support/run_fixture.h"
+#include "tests/support/run_fixture.h"
 
 namespace auvsim {
 namespace {

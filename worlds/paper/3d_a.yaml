@@ -1,9 +1,9 @@
 # Paper Fig. 8a / Table 4 column a: ellipsoid obstacles (centre, semi-axes).
 include: 3d.base.yaml
 obstacles:
-  - ellipsoid: {center: [14, 9.5, 13.5], radii: [1.1, 1, 1]}   # Obs. 1
-  - ellipsoid: {center: [39, 35, 35], radii: [1, 2, 2]}   # Obs. 2
-  - ellipsoid: {center: [25, 22, 22], radii: [2, 2, 3]}   # Obs. 3
+  - ellipsoid: {position: [14, 9.5, 13.5], radii: [1.1, 1, 1]}   # Obs. 1
+  - ellipsoid: {position: [39, 35, 35], radii: [1, 2, 2]}   # Obs. 2
+  - ellipsoid: {position: [25, 22, 22], radii: [2, 2, 3]}   # Obs. 3
 expect:
   collisions: 0
   goal_reached: true

@@ -6,9 +6,9 @@ vehicle:
   actuation:
     rudder: {min: -0.6108652382, max: 0.6108652382}
 obstacles:
-  - cylinder: {center: [39.0, 35.5, 5], radii: [1.0, 2.0], height: 10, motion: {velocity: [-0.5, 0.5, 0], trigger_distance: 7.0, stop: passed}}   # Obs. 3
-  - cylinder: {center: [14.0, 12.0, 5], radii: [1.0, 2.0], height: 10, motion: {velocity: [0, 0.5, 0], trigger_distance: 7.0, stop: passed}}   # Obs. 4
-  - cylinder: {center: [25.0, 25.0, 5], radii: [1.0, 2.0], height: 10, motion: {velocity: [-0.5, 0.5, 0], trigger_distance: 7.0, stop: passed}}   # Obs. 5
+  - cylinder: {position: [39.0, 35.5, 5], radii: [1.0, 2.0], height: 10, motion: {velocity: [-0.5, 0.5, 0], trigger_distance: 7.0, stop: passed}}   # Obs. 3
+  - cylinder: {position: [14.0, 12.0, 5], radii: [1.0, 2.0], height: 10, motion: {velocity: [0, 0.5, 0], trigger_distance: 7.0, stop: passed}}   # Obs. 4
+  - cylinder: {position: [25.0, 25.0, 5], radii: [1.0, 2.0], height: 10, motion: {velocity: [-0.5, 0.5, 0], trigger_distance: 7.0, stop: passed}}   # Obs. 5
 controller:
   mpc:
     input_min: [0, -0.6108652382]

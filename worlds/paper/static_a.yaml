@@ -3,7 +3,7 @@
 # z = 0..10 around the 5 m track depth). Paper parameters exactly (eq. 59-60, T 0.1, p 15).
 include: horizontal.base.yaml
 obstacles:
-  - cylinder: {center: [17.0, 16.0, 5], radii: [0.5, 1.0], height: 10}   # Obs. 1
+  - cylinder: {position: [17.0, 16.0, 5], radii: [0.5, 1.0], height: 10}   # Obs. 1
 expect:
   collisions: 0
   goal_reached: true

@@ -3,9 +3,9 @@
 # z = 0..10 around the 5 m track depth). Paper parameters exactly (eq. 59-60, T 0.1, p 15).
 include: horizontal.base.yaml
 obstacles:
-  - cylinder: {center: [39.0, 35.5, 5], radii: [1.0, 2.0], height: 10}   # Obs. 3
-  - cylinder: {center: [14.0, 12.0, 5], radii: [1.0, 2.0], height: 10}   # Obs. 4
-  - cylinder: {center: [25.0, 25.0, 5], radii: [1.0, 2.0], height: 10}   # Obs. 5
+  - cylinder: {position: [39.0, 35.5, 5], radii: [1.0, 2.0], height: 10}   # Obs. 3
+  - cylinder: {position: [14.0, 12.0, 5], radii: [1.0, 2.0], height: 10}   # Obs. 4
+  - cylinder: {position: [25.0, 25.0, 5], radii: [1.0, 2.0], height: 10}   # Obs. 5
 expect:
   collisions: 0
   goal_reached: true

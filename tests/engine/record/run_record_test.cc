@@ -1,0 +1,88 @@
+#include "engine/record/run_record.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/record/csv_table.h"
+#include "tests/support/run_fixture.h"
+
+namespace auvsim {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(CsvTable, LooksColumnsUpByName) {
+  const CsvTable table = CsvTable::Parse("b,a,s\n1,2,x\n3,inf,y\n", "mem.csv", {"s"});
+  EXPECT_EQ(table.rows(), 2);
+  EXPECT_EQ(table.Numbers("a")[0], 2.0);
+  EXPECT_TRUE(std::isinf(table.Numbers("a")[1]));
+  EXPECT_EQ(table.Texts("s")[1], "y");
+  EXPECT_FALSE(table.Has("c"));
+  EXPECT_THAT([&] { table.Numbers("c"); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("missing column 'c'")));
+}
+
+TEST(CsvTable, MalformedInputNamesFileAndLine) {
+  EXPECT_THAT([] { CsvTable::Parse("t,x\n0,1\n0.1,abc\n", "traj.csv"); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("traj.csv:3: column 'x'")));
+  EXPECT_THAT([] { CsvTable::Parse("t,x\n0,1\n0.1\n", "traj.csv"); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("traj.csv:3: expected 2 fields")));
+  EXPECT_THAT([] { CsvTable::Parse("", "empty.csv"); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("empty.csv:1")));
+}
+
+TEST(RunRecord, ReadsEveryFileOfARunDirectory) {
+  const auto dir = testing::FreshTestDir();
+  testing::WriteTestRun(dir, 4.0, 10.0);
+  const RunRecord record = ReadRunRecord(dir);
+  EXPECT_EQ(record.trajectory.rows(), 41);
+  EXPECT_EQ(record.trajectory.input_names, (std::vector<std::string>{"thrust", "rudder", "stern"}));
+  EXPECT_TRUE(record.trajectory.has_reference());
+  ASSERT_EQ(record.plan.size(), 41u);
+  EXPECT_EQ(record.plan[3].points.size(), 5u);
+  ASSERT_EQ(record.constraints.size(), 41u);
+  EXPECT_EQ(record.constraints[0].shells[1].shape, "cylinder");
+  EXPECT_EQ(record.obstacle_tracks.size(), 2u);
+  EXPECT_NEAR(record.ObstaclePositionAt(1, 2.05, Vec3::Zero()).y(), -3 + 0.2 * 2.05, 1e-9);
+  EXPECT_EQ(record.ObstaclePositionAt(7, 1.0, Vec3(1, 2, 3)), Vec3(1, 2, 3));
+  EXPECT_EQ(record.PlanAt(-1.0), nullptr);
+  EXPECT_DOUBLE_EQ(record.PlanAt(0.25)->t, 0.2);
+}
+
+TEST(RunRecord, InterpolatesStatesAndWrapsAngles) {
+  const auto dir = testing::FreshTestDir();
+  testing::WriteFile(dir / "trajectory.csv",
+                     "t,x,y,z,phi,theta,psi,u,v,w,p,q,r,tau_x,tau_y,tau_z,tau_k,tau_m,tau_n\n"
+                     "0,0,0,0,0,0,3.1,1,0,0,0,0,0,0,0,0,0,0,0\n"
+                     "1,2,0,0,0,0,-3.1,3,0,0,0,0,0,6,0,0,0,0,0\n");
+  const TrajectoryRecord t = ReadTrajectory(dir / "trajectory.csv");
+  EXPECT_EQ(t.input_names.size(), 6u);
+  EXPECT_FALSE(t.has_reference());
+  EXPECT_TRUE(std::isinf(t.clearance[0]));  // no clearance column
+  const VehicleState mid = t.StateAt(0.5);
+  EXPECT_NEAR(mid.position.x(), 1.0, 1e-12);
+  EXPECT_NEAR(mid.nu[0], 2.0, 1e-12);
+  // 3.1 -> -3.1 crosses +-pi; the short way passes through pi, not 0.
+  EXPECT_NEAR(std::abs(mid.euler.z()), std::numbers::pi, 1e-9);
+  EXPECT_NEAR(t.InputsAt(0.25)[0], 1.5, 1e-12);
+  EXPECT_EQ(t.StateAt(5.0).position.x(), 2.0);  // clamped
+}
+
+TEST(RunRecord, RejectsTimeGoingBackwards) {
+  const auto dir = testing::FreshTestDir();
+  testing::WriteFile(dir / "plan.csv", "t,stage,x,y,z\n0,0,0,0,0\n1,0,0,0,0\n0.5,0,0,0,0\n");
+  EXPECT_THAT([&] { ReadPlan(dir / "plan.csv"); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("plan.csv:4: column 't' decreases")));
+  testing::WriteFile(dir / "constraints.csv",
+                     "t,obstacle,shape,cx,cy,cz,ax,ay,az\n0,0,cube,0,0,0,1,1,1\n");
+  EXPECT_THAT([&] { ReadConstraints(dir / "constraints.csv"); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("constraints.csv:2: column 'shape'")));
+  EXPECT_THAT([&] { ReadRunRecord(dir); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("trajectory.csv: not found")));
+}
+
+}  // namespace
+}  // namespace auvsim
