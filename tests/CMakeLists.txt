@@ -43,3 +43,9 @@ endif()
 add_test(NAME assets/reproducible
   COMMAND sh -c "rm -rf '${PROJECT_BINARY_DIR}/assets_check' && mkdir -p '${PROJECT_BINARY_DIR}/assets_check' && '$<TARGET_FILE:generate_assets>' '${PROJECT_BINARY_DIR}/assets_check' && for f in '${PROJECT_BINARY_DIR}'/assets_check/*.obj; do cmp \"$f\" '${PROJECT_SOURCE_DIR}/assets/'\"$(basename $f)\" || exit 1; done")
 set_tests_properties(assets/reproducible PROPERTIES LABELS assets)
+
+# The repository stands alone: no file points at reference material outside it, and every
+# docs/references.md anchor a file cites exists.
+add_test(NAME docs/references
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_references.cmake)
+set_tests_properties(docs/references PROPERTIES LABELS docs)

@@ -1,6 +1,6 @@
-# Prestero's stern-plane step (remus100.md §6c, thesis Figs. 8-6..8-10): delta_s = -4 deg
+# Prestero's stern-plane step (docs/references.md#remus-stern-step, thesis Figs. 8-6..8-10): delta_s = -4 deg
 # (trailing edge up, nose up) from t = 2 s, W - B = +2.26 N, 3.86 N thrust.
-# Bands around the §6c model values at 3.8 s (X / independent re-implementation: theta 18.2 /
+# Bands around the model values at 3.8 s (X / independent re-implementation: theta 18.2 /
 # 18.26 deg, depth change -0.34 / -0.345 m, u 1.46 / 1.460 m/s), widened ~5x their spread.
 # Fails for: a reversed stern-plane sign (pitches down), missing added mass (theta(3.8 s) ~ 25
 # deg instead of 18), the xb pitfall (-188 N m nose down), wrong W - B.

@@ -1,6 +1,6 @@
-# Prestero's rudder step (remus100.md §6b, thesis Figs. 8-1..8-3): +4 deg rudder at 10-40 s,
+# Prestero's rudder step (docs/references.md#remus-rudder-step, thesis Figs. 8-1..8-3): +4 deg rudder at 10-40 s,
 # -4 deg at 40-70 s, 3.86 N thrust, W = B, from the straight-run equilibrium.
-# Bands: the §6b model values (X / independent re-implementation agree within 0.03 deg/s and
+# Bands: the model values (X / independent re-implementation agree within 0.03 deg/s and
 # 0.005 m/s) widened to +-0.2 deg/s and ~+-0.012 m/s.
 # Fails for: a reversed rudder sign (yaw-rate signs flip), missing added mass (turn surge drops
 # to ~1.345 m/s), the xb pitfall (dives: pitch and depth bands), missing Munk/lift terms.

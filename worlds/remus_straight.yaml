@@ -1,7 +1,7 @@
-# Prestero's straight run at 1500 RPM (remus100.md §6a): 3.86 N thrust, W = B, no fins.
+# Prestero's straight run at 1500 RPM (docs/references.md#remus-steady): 3.86 N thrust, W = B, no fins.
 # Starts exactly at the equilibrium u = sqrt(Xprop / -Xuu) = 1.5436 m/s,
 # phi = asin(Kprop / (zg W)) = -5.316 deg (17 digits, so the start is the double-precision
-# equilibrium). The open-loop vehicle is unstable in sway-yaw (+0.85 /s, §6a): rounding-level
+# equilibrium). The open-loop vehicle is unstable in sway-yaw (+0.85 /s): rounding-level
 # seeds reach ~1e-3 after ~30 s, so the checks end at 20 s.
 # Fails for: wrong axial drag or thrust (u band), no or wrong-signed propeller torque (phi band),
 # the xb pitfall (-188 N m nose down: theta/z bands), W != B (z band).

@@ -12,7 +12,8 @@ Model3d::Model3d(const Remus100Coefficients& c, double period)
       period_(period),
       substeps_(std::max(1, static_cast<int>(std::ceil(period / 0.1 - 1e-9)))),
       m_(c.W / c.g) {
-  // Prestero's mass matrix (remus100.md §1) restricted to [u v w q r] with xg = yg = 0.
+  // Prestero's mass matrix (eq. 6.8, docs/references.md#remus-conventions) restricted to
+  // [u v w q r] with xg = yg = 0.
   Eigen::Matrix<double, 5, 5> mass;
   const double mzg = m_ * c.zg;
   mass << m_ - c.Xud, 0, 0, mzg, 0,      //

@@ -1,6 +1,6 @@
 #pragma once
 // One IpoptApplication (initialized once) driving one MPC problem, with the warm-start recipe
-// of notes/anchors-control.md §2.3: previous primal and multipliers shifted one stage,
+// of docs/references.md#ipopt-warm-start: previous primal and multipliers shifted one stage,
 // warm_start_init_point, small mu_init, neg_curv_test_tol. MUMPS (Ipopt 3.11) is not
 // thread-safe: never run two solves at once in a process.
 

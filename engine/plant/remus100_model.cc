@@ -43,8 +43,9 @@ Remus100Model::Remus100Model(const Remus100Coefficients& coefficients, double wa
   m_ = c_.W / c_.g;
   const double mzg = m_ * c_.zg;
 
-  // Added mass (remus100.md §1, eq. 6.8 with xg = yg = 0): the table's coefficients enter with a
-  // minus sign, including the sway-yaw and heave-pitch couplings.
+  // Added mass (Prestero eq. 6.8 with xg = yg = 0, docs/references.md#remus-conventions): the
+  // table's coefficients enter with a minus sign, including the sway-yaw and heave-pitch
+  // couplings.
   M_added_.setZero();
   M_added_(0, 0) = -c_.Xud;
   M_added_(1, 1) = -c_.Yvd;

@@ -1,5 +1,5 @@
 #pragma once
-// Prestero's 6-DOF REMUS 100 equations of motion (remus100.md §1, §3) in Fossen's form
+// Prestero's 6-DOF REMUS 100 equations of motion (docs/references.md#remus100) in Fossen's form
 //   M nu_dot = F(nu, eta, current, actuators)
 // where F holds every non-inertial term: rigid-body Coriolis, hydrodynamic forces evaluated with
 // the velocity relative to the water, hydrostatics, fin lift, propeller, and generalized tau.

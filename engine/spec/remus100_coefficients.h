@@ -1,10 +1,11 @@
 #pragma once
-// Prestero (2001) REMUS 100 parameters, Appendix B/C set (../shared/reference/remus100.md §2-3).
+// Prestero (2001) REMUS 100 parameters, Appendix B/C set (docs/references.md#prestero2001;
+// why Appendix B and not strip theory: docs/references.md#remus-coefficient-sets).
 // This struct *is* the coefficient table: every field has its Appendix-B default, and a world
 // overrides any of them by name under `vehicle.coefficients`.
 // Names follow Prestero: Xuu multiplies u|u|, Yuudr multiplies u^2*delta_r, Xud is X_{u dot}, ...
-// Body origin at the centre of buoyancy; xg = yg = 0, xb = yb = zb = 0 (see remus100.md §1
-// pitfalls).
+// Body origin at the centre of buoyancy; xg = yg = 0, xb = yb = zb = 0 (an xb of -0.611 m, the CB
+// from the nose, would add a spurious -188 N m pitch moment: docs/references.md#remus-pitfalls).
 
 namespace auvsim {
 

@@ -1,13 +1,13 @@
 // The plant against (1) the independent RK4 reference integrator and (2) the published
-// REMUS 100 open-loop responses of remus100.md §6.
+// REMUS 100 open-loop responses (docs/references.md#remus100: steady, rudder and stern steps).
 //
 // Tolerances:
 //  * plant vs reference (same equations, different code and integrator): positions within 1 %
 //    of the distance travelled and attitudes within 1 deg over the whole run (the issue's
 //    demand). The plant's second-order scheme lands ~0.01 m / ~0.03 deg from the reference.
-//  * published responses: the "model" columns of §6 reproduced by two independent
-//    re-implementations (X and "me") agree to the digits shown; each band below is about three
-//    times that spread (or the rounding of the printed digits, whichever is larger).
+//  * published responses: the "model" columns of docs/references.md#remus100 reproduced by two
+//    independent re-implementations (X and ours) agree to the digits shown; each band below is
+//    about three times that spread (or the rounding of the printed digits, whichever is larger).
 
 #include <gtest/gtest.h>
 
@@ -66,7 +66,8 @@ void ExpectAgreement(const Scenario& s, const char* name) {
 }
 
 // From rest with full thrust: the roll transient from the propeller torque excites the
-// open-loop unstable sway-yaw mode (remus100.md §6a), so this checks a real 3-D trajectory.
+// open-loop unstable sway-yaw mode (+0.85 /s, docs/references.md#remus-steady), so this checks
+// a real 3-D trajectory.
 TEST(PlantVsReference, ThrustFromRest60s) {
   Scenario s = MakeScenario(0.0);
   s.vehicle.initial.u = 0.0;
@@ -93,7 +94,7 @@ TEST(PublishedResponses, StraightRunSpeedAndRoll) {
   Scenario s = MakeScenario(0.0);
   s.duration = 20.0;
   const auto plant = RunPlant(s, kPhysicsRate, kSamplePeriod);
-  EXPECT_NEAR(MeanOver(plant, kU, 10, 20), 1.5436, 1e-4);  // §6a, 1.5436 m/s
+  EXPECT_NEAR(MeanOver(plant, kU, 10, 20), 1.5436, 1e-4);  // #remus-steady, 1.5436 m/s
   EXPECT_NEAR(MeanOver(plant, kPhi, 10, 20) / kDeg, -5.316, 0.01);
   EXPECT_NEAR(MeanOver(plant, kTheta, 10, 20) / kDeg, 0.0, 0.01);
   EXPECT_NEAR(SampleAt(plant, 20.0).x[kZ], 0.0, 1e-6);
@@ -102,7 +103,7 @@ TEST(PublishedResponses, StraightRunSpeedAndRoll) {
 
 TEST(PublishedResponses, RudderStepYawRateAndTurnSurge) {
   const auto plant = RunPlant(RudderStepScenario(), kPhysicsRate, kSamplePeriod);
-  // §6b model: X / me(phi0 = -5.32) / me(phi0 = 0).
+  // #remus-rudder-step model: X / ours(phi0 = -5.32) / ours(phi0 = 0).
   EXPECT_NEAR(SampleAt(plant, 14.0).x[kR] / kDeg, -9.75, 0.3);  // -9.48 / -9.75 / -9.36
   EXPECT_NEAR(MeanOver(plant, kR, 25, 38) / kDeg, -8.99, 0.1);  // -8.98 / -9.00 / -8.97
   EXPECT_NEAR(MeanOver(plant, kR, 50, 68) / kDeg, 8.97, 0.1);   // 8.98 / 8.96 / 8.98
@@ -135,7 +136,7 @@ void ExpectSternResponse(double stern_rad, double weight_minus_buoyancy, const S
   EXPECT_NEAR(x[kR] / kDeg, e.r, 0.2);
 }
 
-// §6c "model" columns (me, phi0 = -5.32 deg; X agrees to its printed digits).
+// #remus-stern-step "model" columns (ours, phi0 = -5.32 deg; X agrees to its printed digits).
 TEST(PublishedResponses, SternPlaneMinus4DegPitchUp) {
   ExpectSternResponse(
       -4.0 * kDeg, 2.26,

@@ -272,8 +272,8 @@ double FreeDecayPeriod(int angle_index, double amplitude) {
 }
 
 TEST(Plant, FreeDecayPeriodsMatchPublished) {
-  // remus100.md §6a (X): roll 1.278 s, pitch 7.47 s. Small amplitudes keep the quadratic
-  // damping's period shift below 0.3 %; tolerance 1 %.
+  // docs/references.md#remus-steady (X): roll 1.278 s, pitch 7.47 s. Small amplitudes keep the
+  // quadratic damping's period shift below 0.3 %; tolerance 1 %.
   EXPECT_NEAR(FreeDecayPeriod(kPhi, 1.0 * kDeg), 1.278, 0.013);
   EXPECT_NEAR(FreeDecayPeriod(kTheta, 0.2 * kDeg), 7.47, 0.075);
 }

@@ -27,7 +27,7 @@ TEST(Remus100Model, MassMatrixMatchesPrestero) {
   const double m = 299.0 / 9.81;
   EXPECT_NEAR(model.mass(), 30.48, 0.005);
   EXPECT_NEAR(M(0, 0), m + 0.930, 1e-12);
-  EXPECT_NEAR(M(1, 1), 65.98, 0.01);  // remus100.md §4b
+  EXPECT_NEAR(M(1, 1), 65.98, 0.01);  // m - Yvd, docs/references.md#remus-conventions
   EXPECT_NEAR(M(5, 5), 8.33, 1e-12);
   EXPECT_NEAR(M(3, 3), 0.177 + 0.0704, 1e-12);
   EXPECT_NEAR(M(0, 4), m * 0.0196, 1e-12);
@@ -74,7 +74,7 @@ TEST(Remus100Model, FinSignsFollowPrestero) {
 }
 
 TEST(Remus100Model, NoSpuriousPitchMomentFromBuoyancy) {
-  // The xb pitfall (remus100.md §1) would add -0.611 B ~ -188 N m at rest.
+  // The xb pitfall (docs/references.md#remus-pitfalls) would add -0.611 B ~ -188 N m at rest.
   const Remus100Model model(Remus100Coefficients{}, 1030.0, true);
   const Vec6 f = model.Forces(Vec6::Zero(), Vec3::Zero(), Vec3::Zero(), ActuatorValues{});
   EXPECT_NEAR(f[4], 0.0, 1e-12);

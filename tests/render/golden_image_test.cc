@@ -3,7 +3,7 @@
 //
 // Tolerance: a pixel is "bad" when any channel differs by more than kChannelTolerance (6/255);
 // the test fails when more than kBadPixelBudget (1%) of the pixels are bad. Output was
-// bit-identical across runs and LP_NUM_THREADS settings on Mesa 22.3 (anchors-render-style.md);
+// bit-identical across runs and LP_NUM_THREADS settings on Mesa 22.3.6 (llvmpipe, LLVM 15);
 // the slack absorbs rasterizer changes across Mesa/LLVM versions.
 // On failure the actual and diff images are written to <build>/render_test_out/golden/.
 // Regenerate after an intended change: AUVSIM_UPDATE_GOLDEN=1 ./render_tests

@@ -1,6 +1,6 @@
 #pragma once
-// Open-loop REMUS 100 scenarios from remus100.md §6, run on the plant and on the independent
-// reference integrator with identical input schedules, sampled at a common rate.
+// Open-loop REMUS 100 scenarios of docs/references.md#remus100, run on the plant and on the
+// independent reference integrator with identical input schedules, sampled at a common rate.
 
 #include <functional>
 #include <vector>
@@ -13,12 +13,12 @@ namespace auvsim::testing {
 
 inline constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-// Prestero's straight-run equilibrium at 1500 RPM (remus100.md §6a).
+// Prestero's straight-run equilibrium at 1500 RPM (docs/references.md#remus-steady).
 double EquilibriumSpeed(const Remus100Coefficients& c);  // sqrt(Xprop / -Xuu)
 double EquilibriumRoll(const Remus100Coefficients& c);   // asin(Kprop / (zg W))
 
 struct Scenario {
-  VehicleSpec vehicle;  // instantaneous fins (no rate limits), limits wide enough for §6
+  VehicleSpec vehicle;  // instantaneous fins (no rate limits), limits wide enough for the steps
   EnvironmentSpec environment;
   double duration = 60.0;
   std::function<ReferenceInputs(double)> inputs;  // piecewise constant, sampled at step starts
