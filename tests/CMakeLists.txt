@@ -63,3 +63,9 @@ set_tests_properties(assets/reproducible PROPERTIES LABELS assets)
 # No include runs back up the layers drawn in ARCHITECTURE.md.
 add_test(NAME layers/includes COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_layers.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers/includes PROPERTIES LABELS layers)
+
+# The repository stands alone: no file points at reference material outside it, and every
+# docs/references.md anchor a file cites exists.
+add_test(NAME docs/references
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_references.cmake)
+set_tests_properties(docs/references PROPERTIES LABELS docs)
