@@ -27,6 +27,8 @@ class ClearanceScheduler {
   void AfterSubstep(double t, double h, const VehicleState& before, const VehicleState& after,
                     const ObstacleStates& obstacles);
   void Report(RunMetrics* metrics) const;
+  // Contact events so far (clear -> touching transitions).
+  int collisions() const { return collisions_; }
 
  private:
   void Record(double t, const VehicleState& state, const ClearanceSample& sample);

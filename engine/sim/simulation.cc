@@ -119,6 +119,8 @@ double Simulation::duration() const {
   return options_.duration.value_or(world_.spec.mission.duration);
 }
 
+bool Simulation::collided() const { return loop_->clearance.collisions() > 0; }
+
 Eigen::VectorXd Simulation::actuators() const { return loop_->plant.Actuators(); }
 
 const ObstacleStates& Simulation::obstacles() const { return loop_->motion.states(); }

@@ -87,7 +87,8 @@ class Simulation {
   double duration() const;
   bool done() const { return done_; }
   bool goal_reached() const { return metrics_.goal_reached.value_or(false); }
-  bool collided() const { return metrics_.collisions > 0; }
+  // A contact so far (live, not only once Finish() has filled the metrics).
+  bool collided() const;
   const VehicleState& state() const { return state_; }  // true state
   // What the controller sees now: time, measured state, applied actuators, obstacles.
   const ControlRequest& request() const { return request_; }
