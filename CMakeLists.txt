@@ -13,6 +13,18 @@ option(AUVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(AUVSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(AUVSIM_BUILD_TESTS "Build the test suite" ON)
 option(AUVSIM_BUILD_BENCH "Build the benchmarks" ON)
+# The Python module (python/). A sanitized extension cannot load into a python that is not
+# built with ASan, so a sanitized tree leaves it out unless asked.
+if(AUVSIM_SANITIZE OR AUVSIM_FUZZ)
+  set(auvsim_python_default OFF)
+else()
+  set(auvsim_python_default ON)
+endif()
+option(AUVSIM_BUILD_PYTHON "Build the Python module auvsim (pybind11)" ${auvsim_python_default})
+if(AUVSIM_BUILD_PYTHON)
+  # The extension is a shared object that links the rooms' static libraries.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(AUVSIM_FUZZ)
@@ -59,6 +71,9 @@ add_subdirectory(control)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(assets)
+if(AUVSIM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 
 if(AUVSIM_BUILD_TESTS)

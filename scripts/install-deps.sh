@@ -8,6 +8,7 @@ packages=(
   libosmesa6-dev libassimp-dev libstb-dev libyaml-cpp-dev
   libplplot-dev plplot-driver-cairo ffmpeg
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

@@ -69,3 +69,25 @@ set_tests_properties(layers/includes PROPERTIES LABELS layers)
 add_test(NAME docs/references
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_references.cmake)
 set_tests_properties(docs/references PROPERTIES LABELS docs)
+
+# The Python API (python/): pytest under tests/python and the examples under examples/python,
+# with the module this build made. ctest passes only on exit 0, so pytest's exit 5 ("no tests
+# collected") fails, and tests/python/conftest.py fails a session that ran fewer tests than it
+# knows exist.
+if(TARGET _auvsim)
+  add_test(NAME python/pytest
+    COMMAND ${AUVSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --strict-markers
+            ${PROJECT_SOURCE_DIR}/tests/python)
+  file(GLOB python_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
+  set(python_tests python/pytest)
+  foreach(example IN LISTS python_examples)
+    get_filename_component(name ${example} NAME_WE)
+    add_test(NAME python/example/${name}
+      COMMAND ${AUVSIM_PYTHON_EXECUTABLE} ${example} --out ${PROJECT_BINARY_DIR}/python_examples/${name})
+    list(APPEND python_tests python/example/${name})
+  endforeach()
+  set_tests_properties(${python_tests} PROPERTIES
+    LABELS python TIMEOUT 900 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    ENVIRONMENT "PYTHONPATH=${AUVSIM_PYTHON_DIR};AUVSIM_BINARY_DIR=${PROJECT_BINARY_DIR};AUVSIM_CLI=$<TARGET_FILE:auvsim>")
+  add_dependencies(_auvsim auvsim)
+endif()

@@ -1,0 +1,188 @@
+// auvsim._BatchStepper: steps many simulations one control period each in C++ threads with the
+// GIL released, and gathers their states as batched arrays (what VectorEnv is built on).
+
+#include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <limits>
+#include <set>
+#include <thread>
+
+#include <pybind11/stl.h>
+
+#include "python/src/py_simulation.h"
+
+namespace auvsim::python {
+namespace {
+
+// A fixed pool: Run(job) calls job(k) for k = 0 .. threads-1, k = 0 on the calling thread, and
+// returns when all are done. Threads are kept between calls: starting them per step would cost
+// about as much as stepping a small batch.
+class ThreadPool {
+ public:
+  explicit ThreadPool(int threads) {
+    for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { Work(k); });
+  }
+  ~ThreadPool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    start_.notify_all();
+    for (std::thread& t : workers_) t.join();
+  }
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+
+  void Run(const std::function<void(int)>& job) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      job_ = &job;
+      pending_ = static_cast<int>(workers_.size());
+      ++generation_;
+    }
+    start_.notify_all();
+    job(0);
+    std::unique_lock<std::mutex> lock(mutex_);
+    finished_.wait(lock, [this] { return pending_ == 0; });
+    job_ = nullptr;
+  }
+
+ private:
+  void Work(int index) {
+    long seen = 0;
+    for (;;) {
+      const std::function<void(int)>* job = nullptr;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) return;
+        seen = generation_;
+        job = job_;
+      }
+      (*job)(index);
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (--pending_ == 0) finished_.notify_one();
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_, finished_;
+  const std::function<void(int)>* job_ = nullptr;
+  long generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+};
+
+py::dict Observe(const std::vector<PySimulation*>& sims) {
+  const auto n = static_cast<py::ssize_t>(sims.size());
+  const py::ssize_t inputs = n ? sims[0]->sim().num_inputs() : 0;
+  py::ssize_t max_obstacles = 0;
+  for (PySimulation* s : sims) {
+    max_obstacles = std::max<py::ssize_t>(max_obstacles, s->sim().obstacles().size());
+  }
+  py::array_t<double> state({n, py::ssize_t{12}}), measured({n, py::ssize_t{12}});
+  py::array_t<double> time(n), clearance(n), actuators({n, inputs});
+  py::array_t<double> obstacles({n, max_obstacles, py::ssize_t{3}});
+  py::array_t<bool> done(n), collided(n), goal(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const Simulation& s = sims[i]->sim();
+    std::copy_n(s.state().position.data(), 12, state.mutable_data(i, 0));
+    std::copy_n(s.measured_state().position.data(), 12, measured.mutable_data(i, 0));
+    time.mutable_at(i) = s.time();
+    clearance.mutable_at(i) = s.clearance();
+    const Eigen::VectorXd u = s.actuators();
+    std::copy_n(u.data(), inputs, actuators.mutable_data(i, 0));
+    double* const row = obstacles.mutable_data() + i * 3 * max_obstacles;  // may be 0 wide
+    double* o = row;
+    for (const ObstacleState& ob : s.obstacles()) o = std::copy_n(ob.position.data(), 3, o);
+    std::fill(o, row + 3 * max_obstacles, std::numeric_limits<double>::quiet_NaN());
+    done.mutable_at(i) = s.done();
+    collided.mutable_at(i) = s.collided();
+    goal.mutable_at(i) = s.goal_reached();
+  }
+  py::dict out;
+  out["state"] = state;
+  out["measured_state"] = measured;
+  out["time"] = time;
+  out["clearance"] = clearance;
+  out["actuators"] = actuators;
+  out["obstacles"] = obstacles;
+  out["done"] = done;
+  out["collided"] = collided;
+  out["goal_reached"] = goal;
+  return out;
+}
+
+class BatchStepper {
+ public:
+  explicit BatchStepper(int threads)
+      : pool_(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())) {}
+
+  py::dict Step(const std::vector<PySimulation*>& sims, py::handle commands_in) {
+    const auto n = static_cast<py::ssize_t>(sims.size());
+    if (std::set<PySimulation*>(sims.begin(), sims.end()).size() != sims.size()) {
+      throw py::value_error("step: the same Simulation appears twice in the batch");
+    }
+    const int inputs = n ? sims[0]->sim().num_inputs() : 0;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      if (sims[i]->sim().num_inputs() != inputs) {
+        throw py::value_error("step: simulations " + std::to_string(i) +
+                              " and 0 have different numbers of inputs");
+      }
+      sims[i]->CheckNotDone(("step: simulation " + std::to_string(i)).c_str());
+    }
+    auto commands =
+        py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(commands_in);
+    if (!commands || commands.ndim() != 2 || commands.shape(0) != n ||
+        commands.shape(1) != inputs) {
+      throw py::value_error("step: expected commands of shape (" + std::to_string(n) + ", " +
+                            std::to_string(inputs) + ")");
+    }
+    const double* c = commands.data();
+    for (py::ssize_t k = 0; k < n * inputs; ++k) {
+      if (!std::isfinite(c[k])) {
+        throw py::value_error("step: commands[" + std::to_string(k / inputs) + ", " +
+                              std::to_string(k % inputs) + "] is not finite");
+      }
+    }
+    std::vector<std::string> errors(n);
+    {
+      py::gil_scoped_release release;
+      const int threads = pool_.threads();
+      pool_.Run([&](int k) {
+        for (py::ssize_t i = n * k / threads; i < n * (k + 1) / threads; ++i) {
+          try {
+            sims[i]->sim().Step(Eigen::Map<const Eigen::VectorXd>(c + i * inputs, inputs));
+          } catch (const std::exception& e) {
+            errors[i] = e.what();
+          }
+        }
+      });
+    }
+    for (py::ssize_t i = 0; i < n; ++i) {
+      if (!errors[i].empty()) {
+        throw std::runtime_error("step: simulation " + std::to_string(i) + ": " + errors[i]);
+      }
+    }
+    return Observe(sims);
+  }
+  int threads() const { return pool_.threads(); }
+
+ private:
+  ThreadPool pool_;
+};
+
+}  // namespace
+
+void BindBatch(py::module_& m) {
+  py::class_<BatchStepper>(m, "_BatchStepper")
+      .def(py::init<int>(), py::arg("threads") = 0)
+      .def_property_readonly("threads", &BatchStepper::threads)
+      .def("step", &BatchStepper::Step, py::arg("sims"), py::arg("commands"),
+           "Steps sims[i] with commands[i] (shape (n, inputs)) in the pool's threads, GIL "
+           "released; returns the batched observation dict.");
+  m.def("_observe", &Observe, py::arg("sims"));
+}
+
+}  // namespace auvsim::python
