@@ -1,6 +1,7 @@
 // auvsim._BatchStepper: steps many simulations one control period each in C++ threads with the
 // GIL released, and gathers their states as batched arrays (what VectorEnv is built on).
 
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <functional>
@@ -183,6 +184,18 @@ void BindBatch(py::module_& m) {
            "Steps sims[i] with commands[i] (shape (n, inputs)) in the pool's threads, GIL "
            "released; returns the batched observation dict.");
   m.def("_observe", &Observe, py::arg("sims"));
+  // For python/bench: the wall seconds of `count` Step(command) calls made from C++, the
+  // baseline that Simulation.step's per-call overhead is measured against.
+  m.def(
+      "_time_cpp_steps",
+      [](PySimulation& s, py::handle command, long count) {
+        const Eigen::VectorXd u = VectorFromArray(command, s.sim().num_inputs(), "command");
+        py::gil_scoped_release release;
+        const auto start = std::chrono::steady_clock::now();
+        for (long k = 0; k < count && !s.sim().done(); ++k) s.sim().Step(u);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      },
+      py::arg("sim"), py::arg("command"), py::arg("count"));
 }
 
 }  // namespace auvsim::python

@@ -1,0 +1,235 @@
+"""Figures of the Python API (issue 12): medians of repeated runs, with the machine's load.
+
+    PYTHONPATH=build/python python3 python/bench/bench_python.py [--repeats 7] [--quick]
+
+  1. Simulation.step overhead: a Python loop of step(command) against the same number of
+     control periods stepped from C++ (auvsim._auvsim._time_cpp_steps), per call.
+  2. Open loop, 60 s at 200 Hz physics / 10 Hz control (worlds/remus_straight.yaml): real-time
+     factor of a Python step loop against `auvsim run --no-render` (metrics.json's figure).
+  3. VectorEnv of 64 avoid-static-c envs: steps per second with 2 threads against 1.
+  4. The same 60 s open-loop run as a pure-numpy RK4 of Prestero's model (below, what a Python
+     user would otherwise write): its wall time against auvsim's Python loop.
+Timings are never asserted anywhere; they are printed.
+"""
+import argparse
+import json
+import math
+import os
+import pathlib
+import statistics
+import subprocess
+import tempfile
+import time
+
+import numpy as np
+
+import auvsim
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BUILD = pathlib.Path(os.environ.get("AUVSIM_BINARY_DIR", ROOT / "build"))
+STRAIGHT = ROOT / "worlds/remus_straight.yaml"
+THRUST = 3.86  # remus_straight's schedule: Prestero's 1500 RPM
+
+
+def load():
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def median_of(repeats, fn):
+    return statistics.median(fn() for _ in range(repeats))
+
+
+# ------------------------------------------------------------------ 1. step overhead
+
+def step_overhead(repeats, calls):
+    world = auvsim.load_world(STRAIGHT)
+    command = np.array([THRUST, 0.0, 0.0])
+    sim = auvsim.Simulation(world, duration=1e6)
+
+    def python_loop():
+        sim.reset(1)
+        start = time.perf_counter()
+        for _ in range(calls):
+            sim.step(command)
+        return time.perf_counter() - start
+
+    def cpp_loop():
+        sim.reset(1)
+        return auvsim._auvsim._time_cpp_steps(sim, command, calls)
+
+    python_s = median_of(repeats, python_loop)
+    cpp_s = median_of(repeats, cpp_loop)
+    return python_s / calls * 1e6, cpp_s / calls * 1e6
+
+
+# ------------------------------------------------------------------ 2. real-time factor
+
+def python_rtf(repeats):
+    world = auvsim.load_world(STRAIGHT, {"mission.duration": 60})
+    command = np.array([THRUST, 0.0, 0.0])
+    sim = auvsim.Simulation(world)
+
+    def once():
+        sim.reset(world.seed)
+        start = time.perf_counter()
+        while not sim.done:
+            sim.step(command)
+        return 60.0 / (time.perf_counter() - start)
+
+    return median_of(repeats, once), sim
+
+
+def cli_rtf(repeats):
+    cli = BUILD / "auvsim"
+
+    def once():
+        with tempfile.TemporaryDirectory() as out:
+            subprocess.run([str(cli), "run", str(STRAIGHT), "--set", "mission.duration=60",
+                            "--no-render", "--quiet", "--out", out], check=False,
+                           capture_output=True)
+            return json.loads((pathlib.Path(out) / "metrics.json").read_text())["real_time_factor"]
+
+    return median_of(repeats, once)
+
+
+# ------------------------------------------------------------------ 3. VectorEnv
+
+def vector_steps_per_second(n, threads, steps, repeats):
+    vec = auvsim.VectorEnv(n, "avoid-static-c", threads=threads, max_episode_seconds=30.0)
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(vec.action_space.low, vec.action_space.high, size=(steps,) + vec.action_space.shape)
+
+    def once():
+        vec.reset(seed=0)
+        start = time.perf_counter()
+        for k in range(steps):
+            vec.step(actions[k])
+        return n * steps / (time.perf_counter() - start)
+
+    return median_of(repeats, once)
+
+
+# ------------------------------------------------------------------ 4. numpy RK4 of Prestero
+
+def coefficients(world):
+    """vehicle.coefficients of the resolved YAML (name: value lines under the key)."""
+    lines = world.yaml.splitlines()
+    start = lines.index("  coefficients:") + 1
+    out = {}
+    for line in lines[start:]:
+        if not line.startswith("    "):
+            break
+        key, value = line.split(":")
+        out[key.strip()] = float(value)
+    return out
+
+
+def prestero_rhs(c, m, m_inv, x, thrust, rudder, stern):
+    """d/dt [x y z phi theta psi u v w p q r] of Prestero's REMUS 100 (no current), the same
+    terms as engine/plant/remus100_model.cc, written as a Python user would."""
+    _, _, _, phi, theta, psi, u, v, w, p, q, r = x
+    sphi, cphi, sth, cth = math.sin(phi), math.cos(phi), math.sin(theta), math.cos(theta)
+    spsi, cpsi = math.sin(psi), math.cos(psi)
+    zg, W, B = c["zg"], c["W"], c["B"]
+    mzg = m * zg
+    f = np.array([
+        m * (v * r - w * q - zg * p * r),
+        m * (w * p - u * r - zg * q * r),
+        m * (u * q - v * p + zg * (p * p + q * q)),
+        -(c["Izz"] - c["Iyy"]) * q * r - mzg * w * p + mzg * u * r,
+        -(c["Ixx"] - c["Izz"]) * r * p + mzg * v * r - mzg * w * q,
+        -(c["Iyy"] - c["Ixx"]) * p * q,
+    ])
+    u2 = u * u
+    f += [
+        c["Xuu"] * u * abs(u) + c["Xwq"] * w * q + c["Xqq"] * q * q + c["Xvr"] * v * r + c["Xrr"] * r * r,
+        c["Yvv"] * v * abs(v) + c["Yrr"] * r * abs(r) + c["Yuv"] * u * v + c["Ywp"] * w * p
+        + c["Yur"] * u * r + c["Ypq"] * p * q + c["Yuudr"] * u2 * rudder,
+        c["Zww"] * w * abs(w) + c["Zqq"] * q * abs(q) + c["Zuw"] * u * w + c["Zuq"] * u * q
+        + c["Zvp"] * v * p + c["Zrp"] * r * p + c["Zuuds"] * u2 * stern,
+        c["Kpp"] * p * abs(p),
+        c["Mww"] * w * abs(w) + c["Mqq"] * q * abs(q) + c["Muw"] * u * w + c["Muq"] * u * q
+        + c["Mvp"] * v * p + c["Mrp"] * r * p + c["Muuds"] * u2 * stern,
+        c["Nvv"] * v * abs(v) + c["Nrr"] * r * abs(r) + c["Nuv"] * u * v + c["Nwp"] * w * p
+        + c["Nur"] * u * r + c["Npq"] * p * q + c["Nuudr"] * u2 * rudder,
+    ]
+    f += [-(W - B) * sth, (W - B) * cth * sphi, (W - B) * cth * cphi,
+          -zg * W * cth * sphi, -zg * W * sth, 0.0]
+    f[0] += thrust
+    f[3] += c["Kprop"] * thrust / c["Xprop"]
+    nu_dot = m_inv @ f
+    rot = np.array([
+        [cpsi * cth, cpsi * sth * sphi - spsi * cphi, cpsi * sth * cphi + spsi * sphi],
+        [spsi * cth, spsi * sth * sphi + cpsi * cphi, spsi * sth * cphi - cpsi * sphi],
+        [-sth, cth * sphi, cth * cphi]])
+    euler_dot = [p + (q * sphi + r * cphi) * sth / cth, q * cphi - r * sphi,
+                 (q * sphi + r * cphi) / cth]
+    return np.concatenate([rot @ [u, v, w], euler_dot, nu_dot])
+
+
+def numpy_rk4_run(world, seconds=60.0, rate=200.0):
+    c = coefficients(world)
+    mass = c["W"] / c["g"]
+    added = np.zeros((6, 6))
+    for (i, j), key in {(0, 0): "Xud", (1, 1): "Yvd", (2, 2): "Zwd", (3, 3): "Kpd", (4, 4): "Mqd",
+                        (5, 5): "Nrd", (1, 5): "Yrd", (5, 1): "Nvd", (2, 4): "Zqd",
+                        (4, 2): "Mwd"}.items():
+        added[i, j] = -c[key]
+    rigid = np.diag([mass, mass, mass, c["Ixx"], c["Iyy"], c["Izz"]])
+    rigid[0, 4] = rigid[4, 0] = mass * c["zg"]
+    rigid[1, 3] = rigid[3, 1] = -mass * c["zg"]
+    m_inv = np.linalg.inv(rigid + added)
+    x = world.initial_state.copy()
+    h = 1.0 / rate
+    start = time.perf_counter()
+    for _ in range(int(round(seconds * rate))):
+        k1 = prestero_rhs(c, mass, m_inv, x, THRUST, 0.0, 0.0)
+        k2 = prestero_rhs(c, mass, m_inv, x + 0.5 * h * k1, THRUST, 0.0, 0.0)
+        k3 = prestero_rhs(c, mass, m_inv, x + 0.5 * h * k2, THRUST, 0.0, 0.0)
+        k4 = prestero_rhs(c, mass, m_inv, x + h * k3, THRUST, 0.0, 0.0)
+        x = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return time.perf_counter() - start, x
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--quick", action="store_true", help="fewer calls, for a smoke run")
+    args = parser.parse_args()
+    repeats = 2 if args.quick else args.repeats
+    print(f"auvsim {auvsim.__version__}, {os.cpu_count()} cores, load average at start: {load()}")
+
+    calls = 2000 if args.quick else 20000
+    py_us, cpp_us = step_overhead(repeats, calls)
+    print(f"1. step(command), {calls} control periods of remus_straight (20 substeps each), "
+          f"median of {repeats}:\n   Python {py_us:.2f} us/call, C++ {cpp_us:.2f} us/call, "
+          f"overhead {py_us - cpp_us:.2f} us/call")
+
+    rtf_py, sim = python_rtf(repeats)
+    rtf_cli = cli_rtf(repeats)
+    print(f"2. open loop 60 s at 200 Hz / 10 Hz (remus_straight), median of {repeats}:\n"
+          f"   Python loop {rtf_py:.0f}x real time, `auvsim run --no-render` {rtf_cli:.0f}x: "
+          f"ratio {rtf_py / rtf_cli:.2f}")
+
+    steps = 20 if args.quick else 100
+    one = vector_steps_per_second(64, 1, steps, max(1, repeats // 2))
+    two = vector_steps_per_second(64, 2, steps, max(1, repeats // 2))
+    print(f"3. VectorEnv(64, 'avoid-static-c'), {steps} steps, median of {max(1, repeats // 2)}:\n"
+          f"   1 thread {one:.0f} env steps/s, 2 threads {two:.0f} env steps/s: {two / one:.2f}x")
+
+    world = auvsim.load_world(STRAIGHT, {"mission.duration": 60})
+    seconds = 5.0 if args.quick else 60.0
+    rk4_s, x = numpy_rk4_run(world, seconds)
+    rk4_s = rk4_s * 60.0 / seconds
+    auvsim_s = 60.0 / rtf_py
+    print(f"4. pure-numpy RK4 of Prestero's model, 60 s at 200 Hz: {rk4_s:.2f} s wall "
+          f"({60.0 / rk4_s:.0f}x real time); auvsim from Python {auvsim_s * 1e3:.1f} ms: "
+          f"auvsim is {rk4_s / auvsim_s:.0f}x faster")
+    if not args.quick:
+        print(f"   (numpy end state x = {x[0]:.2f} m, u = {x[6]:.4f} m/s; auvsim x = "
+              f"{sim.state[0]:.2f} m, u = {sim.state[6]:.4f} m/s)")
+    print(f"load average at the end: {load()}")
+
+
+if __name__ == "__main__":
+    main()
