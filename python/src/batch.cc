@@ -126,7 +126,10 @@ class BatchStepper {
       throw py::value_error("step: the same Simulation appears twice in the batch");
     }
     const int inputs = n ? sims[0]->sim().num_inputs() : 0;
+    std::vector<std::unique_ptr<PySimulation::InUse>> in_use;
     for (py::ssize_t i = 0; i < n; ++i) {
+      in_use.push_back(
+          std::make_unique<PySimulation::InUse>(*sims[i], "step: simulation " + std::to_string(i)));
       if (sims[i]->sim().num_inputs() != inputs) {
         throw py::value_error("step: simulations " + std::to_string(i) +
                               " and 0 have different numbers of inputs");
@@ -183,13 +186,22 @@ void BindBatch(py::module_& m) {
       .def("step", &BatchStepper::Step, py::arg("sims"), py::arg("commands"),
            "Steps sims[i] with commands[i] (shape (n, inputs)) in the pool's threads, GIL "
            "released; returns the batched observation dict.");
-  m.def("_observe", &Observe, py::arg("sims"));
+  m.def(
+      "_observe",
+      [](const std::vector<PySimulation*>& sims) {
+        std::vector<std::unique_ptr<PySimulation::InUse>> in_use;
+        for (PySimulation* s : sims)
+          in_use.push_back(std::make_unique<PySimulation::InUse>(*s, "observe"));
+        return Observe(sims);
+      },
+      py::arg("sims"));
   // For python/bench: the wall seconds of `count` Step(command) calls made from C++, the
   // baseline that Simulation.step's per-call overhead is measured against.
   m.def(
       "_time_cpp_steps",
       [](PySimulation& s, py::handle command, long count) {
         const Eigen::VectorXd u = VectorFromArray(command, s.sim().num_inputs(), "command");
+        PySimulation::InUse in_use(s, "_time_cpp_steps");
         py::gil_scoped_release release;
         const auto start = std::chrono::steady_clock::now();
         for (long k = 0; k < count && !s.sim().done(); ++k) s.sim().Step(u);

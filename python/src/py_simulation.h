@@ -3,6 +3,7 @@
 // built-in controller made only when first asked for (an MPC or a GP fit costs time), and the
 // renderer of sim.render() made on the first frame.
 
+#include <atomic>
 #include <memory>
 #include <optional>
 
@@ -29,7 +30,22 @@ class PySimulation {
 
   std::unique_ptr<LiveRenderer>& renderer() { return renderer_; }
 
+  // Claims the simulation for one call (taken with the GIL held, kept while the call runs
+  // without it): a second thread's call on the same simulation raises RuntimeError naming
+  // `what` instead of racing the first.
+  class InUse {
+   public:
+    InUse(PySimulation& s, const std::string& what);
+    ~InUse() { s_.busy_ = false; }
+    InUse(const InUse&) = delete;
+    InUse& operator=(const InUse&) = delete;
+
+   private:
+    PySimulation& s_;
+  };
+
  private:
+  std::atomic<bool> busy_{false};
   WorldPtr world_;
   std::unique_ptr<Simulation> sim_;
   bool has_builtin_ = false;

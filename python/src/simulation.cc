@@ -33,6 +33,14 @@ void PySimulation::EnsureBuiltInController() {
   has_builtin_ = true;
 }
 
+PySimulation::InUse::InUse(PySimulation& s, const std::string& what) : s_(s) {
+  if (s.busy_.exchange(true)) {
+    throw std::runtime_error(what +
+                             ": this Simulation is being stepped by another thread; "
+                             "use one Simulation per thread");
+  }
+}
+
 void PySimulation::CheckNotDone(const char* what) const {
   if (!sim_->done()) return;
   const RunMetrics& m = sim_->metrics();
@@ -157,6 +165,7 @@ void BindSimulation(py::module_& m) {
       .def(
           "reset",
           [](PySimulation& s, std::optional<unsigned> seed) {
+            PySimulation::InUse in_use(s, "reset()");
             s.sim().Reset(seed.value_or(s.world()->world->spec.noise.seed));
             return StateToArray(s.sim().measured_state());
           },
@@ -166,6 +175,7 @@ void BindSimulation(py::module_& m) {
       .def(
           "step",
           [](PySimulation& s, py::object command, const ControlResult* plan) {
+            PySimulation::InUse in_use(s, "step()");
             if (command.is_none()) {
               s.EnsureBuiltInController();
               s.CheckNotDone("step()");
@@ -197,6 +207,7 @@ void BindSimulation(py::module_& m) {
               throw py::value_error("advance(seconds): expected a finite number >= 0, got " +
                                     std::to_string(seconds));
             }
+            PySimulation::InUse in_use(s, "advance()");
             s.EnsureBuiltInController();
             s.CheckNotDone("advance()");
             // Half a substep of slack so a period boundary reached up to rounding counts.
@@ -208,17 +219,30 @@ void BindSimulation(py::module_& m) {
           py::arg("seconds"),
           "Steps the world's built-in controller for `seconds` of simulated time.")
       .def(
-          "interrupt", [](PySimulation& s) { s.sim().Interrupt(); },
+          "interrupt",
+          [](PySimulation& s) {
+            PySimulation::InUse in_use(s, "interrupt()");
+            s.sim().Interrupt();
+          },
           "Ends the run now (stop_reason 'interrupted').")
       .def(
-          "fault", [](PySimulation& s, const std::string& what) { s.sim().Fault(what); },
+          "fault",
+          [](PySimulation& s, const std::string& what) {
+            PySimulation::InUse in_use(s, "fault()");
+            s.sim().Fault(what);
+          },
           py::arg("message"), "Ends the run now as a fault (stop_reason 'fault').")
       .def(
-          "finish", [](PySimulation& s) { return MetricsDict(s.sim().Finish()); },
+          "finish",
+          [](PySimulation& s) {
+            PySimulation::InUse in_use(s, "finish()");
+            return MetricsDict(s.sim().Finish());
+          },
           "Ends the run and returns the final metrics (clearance, saturation, expectations).")
       .def(
           "write_run",
           [](PySimulation& s, const std::filesystem::path& dir, bool render) -> py::object {
+            PySimulation::InUse in_use(s, "write_run()");
             PrepareOutputDirectory(dir);
             if (s.sim().done()) s.sim().Finish();
             WriteRunFolder(s.sim(), dir);
@@ -258,7 +282,11 @@ void BindSimulation(py::module_& m) {
       .def_property_readonly(
           "actuators", [](const PySimulation& s) { return VectorToArray(s.sim().actuators()); },
           "The actuator values now (after limits and rates).")
-      .def_property_readonly("obstacles", [](const PySimulation& s) { return s.sim().obstacles(); })
+      .def_property_readonly("obstacles",
+                             [](PySimulation& s) {
+                               PySimulation::InUse in_use(s, "obstacles");
+                               return s.sim().obstacles();
+                             })
       .def_property_readonly(
           "clearance", [](const PySimulation& s) { return s.sim().clearance(); },
           "Hull-to-nearest-obstacle (or seabed) clearance at the last output "
@@ -268,7 +296,8 @@ void BindSimulation(py::module_& m) {
                              [](const PySimulation& s) { return s.sim().goal_reached(); })
       .def_property_readonly(
           "last_plan",
-          [](const PySimulation& s) -> py::object {
+          [](PySimulation& s) -> py::object {
+            PySimulation::InUse in_use(s, "last_plan");
             const ControlResult& r = s.sim().last_result();
             if (r.command.size() == 0) return py::none();
             return py::cast(r);
@@ -276,7 +305,8 @@ void BindSimulation(py::module_& m) {
           "The last control period's Plan (None before the first).")
       .def_property_readonly(
           "trajectory",
-          [](const PySimulation& s) {
+          [](PySimulation& s) {
+            PySimulation::InUse in_use(s, "trajectory");
             const TrajectoryTable& t = s.sim().trajectory();
             const auto cols = static_cast<py::ssize_t>(t.columns().size());
             const auto rows = static_cast<py::ssize_t>(t.rows());
@@ -290,16 +320,24 @@ void BindSimulation(py::module_& m) {
       .def_property_readonly(
           "metrics",
           [](PySimulation& s) {
+            PySimulation::InUse in_use(s, "metrics");
             if (s.sim().done()) s.sim().Finish();
             return MetricsDict(s.sim().metrics());
           },
           "metrics.json's dict: final once the run is over, the figures so far "
           "before.")
-      .def_property_readonly("log", [](const PySimulation& s) { return s.sim().log(); })
+      .def_property_readonly("log",
+                             [](PySimulation& s) {
+                               PySimulation::InUse in_use(s, "log");
+                               return s.sim().log();
+                             })
       .def(
           "render",
           [](PySimulation& s, std::optional<int> width, std::optional<int> height,
-             std::optional<std::string> camera) { return RenderFrame(s, width, height, camera); },
+             std::optional<std::string> camera) {
+            PySimulation::InUse in_use(s, "render()");
+            return RenderFrame(s, width, height, camera);
+          },
           py::arg("width") = py::none(), py::arg("height") = py::none(),
           py::arg("camera") = py::none(),
           "The current frame as an (H, W, 3) uint8 array (OSMesa, no display); size and camera "

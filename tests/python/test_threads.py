@@ -39,3 +39,31 @@ def test_two_threads_step_two_simulations_at_once():
         sys.setswitchinterval(interval)
     assert steps_during[0] > 10, steps_during
     assert long_run.time >= 2999.0
+
+
+def test_one_simulation_stepped_from_two_threads_raises_instead_of_racing():
+    world = auvsim.load_world(ROOT / "worlds/remus_straight.yaml")
+    sim = auvsim.Simulation(world, duration=4000.0)
+    long_call_done = threading.Event()
+
+    def long_call():
+        while True:
+            try:
+                sim.advance(3000.0)
+                break
+            except RuntimeError:  # the main thread held it just then; try again
+                continue
+        long_call_done.set()
+
+    other = threading.Thread(target=long_call)
+    other.start()
+    refused = None
+    while not long_call_done.is_set():
+        try:
+            sim.step(np.array([5.0, 0.0, 0.0]))
+        except RuntimeError as e:
+            refused = e
+            break
+    other.join()
+    assert refused is not None and "another thread" in str(refused)
+    assert "another thread" not in sim.log
