@@ -221,7 +221,12 @@ class _AuvEnv(_EnvBase):
 
 
 def _stack(constants):
-    return {k: np.stack([c[k] for c in constants]) for k in constants[0]}
+    """Per-env dicts -> one dict of (n, ...) arrays (World values stay a list)."""
+    out = {}
+    for key in constants[0]:
+        values = [c[key] for c in constants]
+        out[key] = values if isinstance(values[0], World) else np.stack(values)
+    return out
 
 
 def _ended(batch):
@@ -338,7 +343,7 @@ class TrackingEnv(_AuvEnv):
         return 16
 
     def _episode_constants(self):
-        return {"world": np.array(self.world, dtype=object), "duration": np.float64(self.sim.duration),
+        return {"world": self.world, "duration": np.float64(self.sim.duration),
                 "period": np.float64(self.world.control_period)}
 
     def _initial_memory(self, batch):

@@ -160,3 +160,14 @@ def test_vector_env_rejects_wrong_shapes():
     vec.reset(seed=0)
     with pytest.raises(ValueError, match=r"\(2, 3\)"):
         vec.step(np.zeros((3, 3)))
+
+
+def test_vector_env_of_tracking_envs_truncates_and_auto_resets():
+    vec = auvsim.VectorEnv(3, "track-spiral", threads=2, max_episode_seconds=0.5)
+    obs, _ = vec.reset(seed=1)
+    assert obs.shape == (3, 16)
+    for k in range(5):
+        obs, rewards, terminated, truncated, info = vec.step(np.zeros(vec.action_space.shape))
+    assert truncated.all() and not terminated.any()
+    assert len(info["final_observation"]) == 3
+    assert np.all(obs[:, 15] == 0.0)  # the new episodes start at t = 0
