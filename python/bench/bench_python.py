@@ -101,12 +101,14 @@ def vector_steps_per_second(n, threads, steps, repeats):
 
     def once():
         vec.reset(seed=0)
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         for k in range(steps):
             vec.step(actions[k])
-        return n * steps / (time.perf_counter() - start)
+        wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+        return n * steps / wall, n * steps / cpu
 
-    return median_of(repeats, once)
+    runs = [once() for _ in range(repeats)]
+    return statistics.median(r[0] for r in runs), statistics.median(r[1] for r in runs)
 
 
 # ------------------------------------------------------------------ 4. numpy RK4 of Prestero
@@ -181,14 +183,17 @@ def numpy_rk4_run(world, seconds=60.0, rate=200.0):
     m_inv = np.linalg.inv(rigid + added)
     x = world.initial_state.copy()
     h = 1.0 / rate
+    at_20s = None
     start = time.perf_counter()
-    for _ in range(int(round(seconds * rate))):
+    for k in range(int(round(seconds * rate))):
+        if k == int(round(20.0 * rate)):
+            at_20s = x.copy()
         k1 = prestero_rhs(c, mass, m_inv, x, THRUST, 0.0, 0.0)
         k2 = prestero_rhs(c, mass, m_inv, x + 0.5 * h * k1, THRUST, 0.0, 0.0)
         k3 = prestero_rhs(c, mass, m_inv, x + 0.5 * h * k2, THRUST, 0.0, 0.0)
         k4 = prestero_rhs(c, mass, m_inv, x + h * k3, THRUST, 0.0, 0.0)
         x = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return time.perf_counter() - start, x
+    return time.perf_counter() - start, at_20s
 
 
 def main():
@@ -212,10 +217,14 @@ def main():
           f"ratio {rtf_py / rtf_cli:.2f}")
 
     steps = 20 if args.quick else 100
-    one = vector_steps_per_second(64, 1, steps, max(1, repeats // 2))
-    two = vector_steps_per_second(64, 2, steps, max(1, repeats // 2))
+    one, one_cpu = vector_steps_per_second(64, 1, steps, max(1, repeats // 2))
+    two, two_cpu = vector_steps_per_second(64, 2, steps, max(1, repeats // 2))
     print(f"3. VectorEnv(64, 'avoid-static-c'), {steps} steps, median of {max(1, repeats // 2)}:\n"
-          f"   1 thread {one:.0f} env steps/s, 2 threads {two:.0f} env steps/s: {two / one:.2f}x")
+          f"   1 thread {one:.0f} env steps/s, 2 threads {two:.0f} env steps/s: {two / one:.2f}x\n"
+          f"   per CPU second (process time, all threads): 1 thread {one_cpu:.0f}, 2 threads "
+          f"{two_cpu:.0f} ({two_cpu / one_cpu:.2f}: what the second thread costs in overhead);\n"
+          f"   the wall-clock gain needs a free second core: other sessions' processes share it "
+          f"(the kernel's autogroups split the cores between sessions)")
 
     world = auvsim.load_world(STRAIGHT, {"mission.duration": 60})
     seconds = 5.0 if args.quick else 60.0
@@ -225,9 +234,10 @@ def main():
     print(f"4. pure-numpy RK4 of Prestero's model, 60 s at 200 Hz: {rk4_s:.2f} s wall "
           f"({60.0 / rk4_s:.0f}x real time); auvsim from Python {auvsim_s * 1e3:.1f} ms: "
           f"auvsim is {rk4_s / auvsim_s:.0f}x faster")
-    if not args.quick:
-        print(f"   (numpy end state x = {x[0]:.2f} m, u = {x[6]:.4f} m/s; auvsim x = "
-              f"{sim.state[0]:.2f} m, u = {sim.state[6]:.4f} m/s)")
+    if x is not None:  # the open-loop vehicle is unstable in sway-yaw: compare before 30 s
+        row = sim.trajectory[np.searchsorted(sim.trajectory[:, 0], 20.0)]
+        print(f"   state at t = 20 s: numpy x = {x[0]:.3f} m, u = {x[6]:.4f} m/s; auvsim "
+              f"x = {row[1]:.3f} m, u = {row[7]:.4f} m/s")
     print(f"load average at the end: {load()}")
 
 
