@@ -114,10 +114,11 @@ class BuiltInController(Controller):
 def _call_controller(controller, sim):
     """One command from a user controller: an object with compute(...) like the built-in ones,
     or a callable fn(measured_state, t, obstacles) returning a command or (command, Plan)."""
-    if hasattr(controller, "compute"):
+    if isinstance(controller, Controller):  # a built-in one also sees the applied inputs
         out = controller.compute(sim.measured_state, sim.time, sim.obstacles,
-                                 applied=sim.actuators) if isinstance(controller, Controller) \
-            else controller.compute(sim.measured_state, sim.time, sim.obstacles)
+                                 applied=sim.actuators)
+    elif hasattr(controller, "compute"):
+        out = controller.compute(sim.measured_state, sim.time, sim.obstacles)
     else:
         out = controller(sim.measured_state, sim.time, sim.obstacles)
     if isinstance(out, tuple) and len(out) == 2 and (out[1] is None or isinstance(out[1], Plan)):
@@ -164,5 +165,5 @@ def run(world, controller=None, out=None, seed=None, render=False, duration=None
     return metrics
 
 
-from . import envs  # noqa: E402  (needs the names above)
+from . import envs  # noqa: E402,F401  (auvsim.envs; needs the names above)
 from .envs import VectorEnv  # noqa: E402

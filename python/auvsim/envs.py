@@ -89,10 +89,6 @@ def _to_body(euler, v):
     return np.einsum("nji,nkj->nki", r, v)
 
 
-class _Episode:
-    """The per-episode part of an env that VectorEnv stacks: constants and memory."""
-
-
 class _AuvEnv(_EnvBase):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
@@ -229,12 +225,11 @@ def _stack(constants):
     return out
 
 
-def _ended(batch):
-    """terminated, truncated: ended by collision, goal or fault / by the time limit."""
+def _ended(batch, duration):
+    """terminated, truncated: ended by a collision, the goal or a fault (a run that stopped
+    before its duration without the goal) / by the time limit."""
     done = batch["done"]
-    t = batch["time"]
-    fault = done & ~batch["goal_reached"] & (t < batch["duration"] - 1e-9) \
-        if "duration" in batch else np.zeros_like(done)
+    fault = done & ~batch["goal_reached"] & (batch["time"] < duration - 1e-9)
     terminated = batch["collided"] | batch["goal_reached"] | fault
     truncated = done & ~terminated
     return terminated, truncated
@@ -311,8 +306,7 @@ class AvoidanceEnv(_AuvEnv):
             feats[:, : 4 * k] = block.reshape(n, 4 * k)
         obs[:, 14:] = feats
         distance = np.linalg.norm(consts["goal"] - batch["state"][:, 0:3], axis=1)
-        batch = dict(batch, duration=consts["duration"])
-        terminated, truncated = _ended(batch)
+        terminated, truncated = _ended(batch, consts["duration"])
         clearance = batch["clearance"]
         reward = memory["distance"] - distance
         reward -= 0.5 * np.clip(cls.SAFE - clearance, 0.0, cls.SAFE)
@@ -366,7 +360,7 @@ class TrackingEnv(_AuvEnv):
         obs[:, 12:15] = _to_body(m[:, 3:6], (ref_next - ref) / dt[:, None])
         obs[:, 15] = t / consts["duration"]
         error = np.linalg.norm(ref - batch["state"][:, 0:3], axis=1)
-        terminated, truncated = _ended(dict(batch, duration=consts["duration"]))
+        terminated, truncated = _ended(batch, consts["duration"])
         return obs.astype(np.float32), -error, terminated, truncated, {}
 
 

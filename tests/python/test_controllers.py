@@ -51,7 +51,7 @@ def test_run_with_a_seed_reseeds_as_the_cli_does(tmp_path):
     def cruise(state, t, obstacles):  # steers on the measured heading, so noise matters
         return np.array([2.0, -0.5 * state[5], 0.0])
     a = auvsim.run(world, controller=cruise, out=tmp_path / "a", seed=5)
-    b = auvsim.run(world, controller=cruise, out=tmp_path / "b", seed=5)
+    auvsim.run(world, controller=cruise, out=tmp_path / "b", seed=5)
     c = auvsim.run(world, controller=cruise, out=tmp_path / "c", seed=6)
     assert a["seed"] == 5 and c["seed"] == 6
     trajectory = lambda name: (tmp_path / name / "trajectory.csv").read_bytes()

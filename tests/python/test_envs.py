@@ -4,7 +4,7 @@ import pytest
 
 import auvsim
 from auvsim import envs
-from conftest import ROOT, STATIC_C
+from conftest import STATIC_C
 
 FREE = {"obstacles": [], "controller.kind": "open_loop", "controller.schedule": [], "expect": {}}
 

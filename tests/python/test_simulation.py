@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import auvsim
-from conftest import ROOT, STATIC_C
+from conftest import STATIC_C
 
 CRUISE = np.array([2.0, 0.0, 0.0])  # thrust N, rudder, stern
 
