@@ -11,12 +11,12 @@ namespace {
 // The vehicle cruises straight into a cylinder 6 m ahead: collided() turns true while the run
 // goes on (callers such as the Python environments end episodes on it), before Finish().
 TEST(Simulation, CollidedIsLiveBeforeFinish) {
-  const World world = CompileWorld(LoadWorldString(
-      "vehicle: {initial: {z: 5, u: 1.5}}\n"
-      "mission: {duration: 20}\n"
-      "obstacles:\n"
-      "  - cylinder: {position: [6, 0, 5], radii: [1, 1], height: 10}\n",
-      "collide.yaml"));
+  const World world = CompileWorld(
+      LoadWorldString("vehicle: {initial: {z: 5, u: 1.5}}\n"
+                      "mission: {duration: 20}\n"
+                      "obstacles:\n"
+                      "  - cylinder: {position: [6, 0, 5], radii: [1, 1], height: 10}\n",
+                      "collide.yaml"));
   Simulation sim(world);
   Eigen::VectorXd cruise(3);
   cruise << 4.0, 0.0, 0.0;
