@@ -1,5 +1,10 @@
 // auvsim._run_world: `auvsim run WORLD --out DIR` from Python (the world's own controller).
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <thread>
+
 #include <pybind11/stl/filesystem.h>
 
 #include "app/output_dir.h"
@@ -22,14 +27,48 @@ void BindRun(py::module_& m) {
         RunOptions options;
         options.out_dir = out;
         options.progress = ProgressMode::kQuiet;
+        // RunWorld runs on a thread of its own so that this one can take the GIL now and then
+        // to let Ctrl-C through: it then stops the run as `auvsim run` does on SIGINT (files
+        // written, completed: false) and raises KeyboardInterrupt.
+        std::atomic<bool> stop{false};
+        options.stop_requested = &stop;
         RunResult result;
+        std::exception_ptr failure;
+        bool finished = false, interrupted = false;
+        std::mutex mutex;
+        std::condition_variable finished_cv;
         {
           py::gil_scoped_release release;
-          // RunWorld builds its own controller, unserialized: hold the solver lock for the run.
-          std::unique_lock<std::mutex> lock(SolverMutex(), std::defer_lock);
-          if (world.spec.controller.kind != "open_loop") lock.lock();
-          result = RunWorld(world, options);
+          std::thread runner([&] {
+            try {
+              // RunWorld builds its own controller, unserialized: hold the solver lock.
+              std::unique_lock<std::mutex> solver(SolverMutex(), std::defer_lock);
+              if (world.spec.controller.kind != "open_loop") solver.lock();
+              result = RunWorld(world, options);
+            } catch (...) {
+              failure = std::current_exception();
+            }
+            std::lock_guard<std::mutex> lock(mutex);
+            finished = true;
+            finished_cv.notify_one();
+          });
+          std::unique_lock<std::mutex> lock(mutex);
+          while (!finished_cv.wait_for(lock, std::chrono::milliseconds(50),
+                                       [&] { return finished; })) {
+            if (interrupted) continue;
+            lock.unlock();
+            {
+              py::gil_scoped_acquire acquire;
+              interrupted = PyErr_CheckSignals() != 0;  // KeyboardInterrupt stays pending
+            }
+            if (interrupted) stop = true;
+            lock.lock();
+          }
+          lock.unlock();
+          runner.join();
         }
+        if (interrupted) throw py::error_already_set();
+        if (failure) std::rethrow_exception(failure);
         py::dict metrics = py::module_::import("json").attr("loads")(MetricsToJson(result.metrics));
         py::object report = py::none();
         if (render && result.exit_code != kExitInterrupted) report = RenderRun(out, world);

@@ -1,6 +1,7 @@
 // auvsim.Simulation, auvsim.Plan (a controller's command with its plan and constraints),
 // auvsim.Obstacle (an obstacle's state now) and auvsim.SimulationDone.
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -213,8 +214,19 @@ void BindSimulation(py::module_& m) {
             // Half a substep of slack so a period boundary reached up to rounding counts.
             const double target =
                 s.sim().time() + seconds - 0.5 / s.world()->world->spec.physics.rate;
-            py::gil_scoped_release release;
-            s.sim().AdvanceTo(target);
+            // Slices of about 50 ms of wall time without the GIL; between them Ctrl-C gets
+            // through as KeyboardInterrupt (the run stays consistent, between two periods).
+            while (!s.sim().done() && s.sim().time() < target) {
+              {
+                py::gil_scoped_release release;
+                const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
+                while (!s.sim().done() && s.sim().time() < target &&
+                       std::chrono::steady_clock::now() < until) {
+                  s.sim().Step();
+                }
+              }
+              if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+            }
           },
           py::arg("seconds"),
           "Steps the world's built-in controller for `seconds` of simulated time.")
