@@ -1,5 +1,6 @@
 """auvsim.Simulation: stepping, queries, determinism, metrics and the run folder."""
 import json
+import pathlib
 
 import numpy as np
 import pytest
@@ -133,3 +134,14 @@ def test_render_run_rerenders_a_run_folder(tmp_path):
     report = auvsim.render_run(tmp_path, video=False)
     assert report["frames"] == 16  # 0.5 s at 30 fps: floor(15) + 1
     assert (tmp_path / "frames/frame_00015.png").exists()
+
+
+def test_write_run_with_render_writes_video_and_plots(tmp_path):
+    sim = auvsim.Simulation(auvsim.load_world(STATIC_C, {"mission.duration": 0.5}))
+    while not sim.done:
+        sim.step(CRUISE)
+    report = sim.write_run(tmp_path, render=True)
+    assert report["frames"] == 11  # headless_outputs.yaml: 20 fps, 0.5 s
+    assert report["plots"] and all(pathlib.Path(p).exists() for p in report["plots"])
+    assert report["video"] is None or pathlib.Path(report["video"]).exists()
+    assert (tmp_path / "metrics.json").exists()
