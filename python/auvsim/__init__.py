@@ -159,10 +159,29 @@ def run(world, controller=None, out=None, seed=None, render=False, duration=None
             failure = e
             break
     metrics = sim.finish()
-    sim.write_run(_os.fspath(out), render=render)
+    sim.write_run(_os.fspath(out), render=False)
+    if controller is not None:
+        # The engine names the world's controller.kind; this run was driven from Python.
+        metrics["controller"] = f"python:{_controller_name(controller)}"
+        _rewrite_json(out / "metrics.json", metrics)
+    if render:
+        render_run(out)
     if failure is not None:
         raise failure
     return metrics
+
+
+def _controller_name(controller):
+    if isinstance(controller, Controller):
+        return controller.kind
+    return getattr(controller, "__qualname__", None) or type(controller).__name__
+
+
+def _rewrite_json(path, value):
+    """Replaces a file atomically (temporary name, then rename), as the engine writes."""
+    temporary = path.with_name(path.name + ".tmp")
+    temporary.write_text(_json.dumps(value, indent=2) + "\n")
+    _os.replace(temporary, path)
 
 
 from . import envs  # noqa: E402,F401  (auvsim.envs; needs the names above)

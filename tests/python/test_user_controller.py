@@ -23,6 +23,7 @@ def test_pd_controller_reaches_the_goal_in_an_obstacle_free_world(obstacle_free_
     world = obstacle_free_world
     metrics = auvsim.run(world, controller=pd_controller(world.goal), out=tmp_path)
     assert metrics["goal_reached"] is True, metrics
+    assert metrics["controller"] == "python:pd_controller.<locals>.control"
     assert metrics["collisions"] == 0
     assert metrics["final_goal_distance_m"] <= 1.0
     assert (tmp_path / "trajectory.csv").exists()
@@ -41,5 +42,6 @@ def test_a_controller_that_raises_ends_the_run_as_a_fault(obstacle_free_world, t
         raise AssertionError("the controller's exception was swallowed")
     import json
     metrics = json.loads((tmp_path / "metrics.json").read_text())
-    assert metrics["stop_reason"] == "fault" if "stop_reason" in metrics else True
+    assert metrics["stop_reason"] == "fault" and metrics["completed"] is False
+    assert metrics["controller"].startswith("python:")
     assert "sensor lost" in (tmp_path / "run.log").read_text()
