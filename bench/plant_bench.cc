@@ -1,49 +1,44 @@
-// Plant throughput: the full open-loop plant at 200 Hz with 20 Hz outputs (simulated seconds per
+// Plant throughput: the open-loop simulation at 200 Hz with 20 Hz outputs (simulated seconds per
 // wall second), the bare hydrodynamic model evaluation, and an empty Bullet step for reference.
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
-#include <cstdio>
+#include <string>
 
-#include "engine/plant/plant.h"
 #include "engine/plant/remus100_model.h"
+#include "engine/sim/simulation.h"
+#include "engine/spec/load_world.h"
+#include "engine/world/world.h"
 
 namespace auvsim {
 namespace {
 
 constexpr double kSimulatedSeconds = 10.0;
 
-void BM_PlantOpenLoopWithOutputs(benchmark::State& state) {
-  VehicleSpec vehicle;
-  vehicle.initial.u = 1.5;
-  PhysicsSpec physics;  // 200 Hz substeps, 20 Hz outputs
-  const int substeps_per_output = static_cast<int>(std::lround(physics.rate / physics.output_rate));
-  const int outputs = static_cast<int>(std::lround(kSimulatedSeconds * physics.output_rate));
-  char row[256];
-  size_t bytes = 0;
-  // Constructed once: a run builds one plant, so construction is not part of the throughput.
-  Plant plant(vehicle, EnvironmentSpec{}, physics, 1);
+// The open-loop closed loop as a run steps it (engine/sim/simulation.h): plant at 200 Hz,
+// commands every 0.1 s from outside, trajectory rows at 20 Hz kept in memory. A reset (a fresh
+// Bullet world) per 10 s pass is included.
+void BM_OpenLoopSimulation(benchmark::State& state) {
+  const World world =
+      CompileWorld(LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/worlds/remus_straight.yaml",
+                                 {"mission.duration=" + std::to_string(kSimulatedSeconds)}));
+  Simulation simulation(world);
+  long substeps = 0;
   for (auto _ : state) {
-    for (int k = 0; k < outputs; ++k) {
-      plant.SetCommand(Eigen::Vector3d(3.86, 0.1 * std::sin(0.05 * k), 0.02));
-      plant.Advance(substeps_per_output);
-      const VehicleState s = plant.State();
-      bytes += std::snprintf(row, sizeof row, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
-                             plant.time(), s.position.x(), s.position.y(), s.position.z(),
-                             s.euler.x(), s.euler.y(), s.euler.z(), s.nu[0], s.nu[5]);
-      benchmark::DoNotOptimize(row);
+    simulation.Reset(1);
+    for (int k = 0; !simulation.done(); ++k) {
+      simulation.Step(Eigen::Vector3d(3.86, 0.1 * std::sin(0.05 * k), 0.02));
     }
+    substeps += simulation.metrics().steps;
   }
-  benchmark::DoNotOptimize(bytes);
   state.counters["sim_s_per_wall_s"] =
       benchmark::Counter(kSimulatedSeconds * state.iterations(), benchmark::Counter::kIsRate);
-  state.counters["us_per_substep"] =
-      benchmark::Counter(kSimulatedSeconds * physics.rate * state.iterations() * 1e-6,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_substep"] = benchmark::Counter(
+      substeps * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_PlantOpenLoopWithOutputs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OpenLoopSimulation)->Unit(benchmark::kMillisecond);
 
 void BM_ModelAccelerations(benchmark::State& state) {
   const Remus100Model model(Remus100Coefficients{}, 1030.0, true);

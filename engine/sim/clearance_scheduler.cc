@@ -38,7 +38,7 @@ double ClearanceScheduler::SpeedBound(const VehicleState& s) const {
 }
 
 double ClearanceScheduler::Measure(double t, const VehicleState& state,
-                                 const ObstacleStates& obstacles) {
+                                   const ObstacleStates& obstacles) {
   if (!active_) return kInf;
   const ClearanceSample sample = query_.Measure(state, obstacles, t);
   Record(t, state, sample);
@@ -47,7 +47,7 @@ double ClearanceScheduler::Measure(double t, const VehicleState& state,
 }
 
 void ClearanceScheduler::AfterSubstep(double t, double h, const VehicleState& before,
-                                    const VehicleState& after, const ObstacleStates& obstacles) {
+                                      const VehicleState& after, const ObstacleStates& obstacles) {
   if (!active_) return;
   const double travel = std::max(SpeedBound(before), SpeedBound(after)) * h;
   budget_ -= travel;
@@ -63,7 +63,8 @@ void ClearanceScheduler::AfterSubstep(double t, double h, const VehicleState& be
   }
 }
 
-void ClearanceScheduler::Record(double t, const VehicleState& state, const ClearanceSample& sample) {
+void ClearanceScheduler::Record(double t, const VehicleState& state,
+                                const ClearanceSample& sample) {
   ++checks_;
   const ClearanceEvent event{t, sample.obstacle, state.position};
   if (!min_clearance_ || sample.clearance < *min_clearance_) {

@@ -32,8 +32,8 @@ std::string Describe(const VehicleState& s) {
 
 std::vector<std::string> TrajectoryColumnsOf(const World& world) {
   std::vector<std::string> columns;
-  for (std::string_view c : run_schema::TrajectoryColumns(world.NumInputs() == 6,
-                                                          world.reference.active())) {
+  for (std::string_view c :
+       run_schema::TrajectoryColumns(world.NumInputs() == 6, world.reference.active())) {
     columns.emplace_back(c);
   }
   return columns;
@@ -81,10 +81,9 @@ void Simulation::Reset(SimulationSeeds seeds) {
   plan_csv_.clear();
   constraints_csv_.clear();
   obstacles_csv_.clear();
-  if (closed_loop()) {
-    plan_csv_ = CsvHeader(run_schema::kPlanColumns);
-    constraints_csv_ = CsvHeader(run_schema::kConstraintColumns);
-  }
+  plan_csv_ = CsvHeader(run_schema::kPlanColumns);
+  constraints_csv_ = CsvHeader(run_schema::kConstraintColumns);
+  planned_ = false;
   if (moving_obstacles()) obstacles_csv_ = CsvHeader(run_schema::kObstacleColumns);
   pending_inputs_row_.reset();
   last_result_ = ControlResult();
@@ -124,12 +123,10 @@ Eigen::VectorXd Simulation::actuators() const { return loop_->plant.Actuators();
 const ObstacleStates& Simulation::obstacles() const { return loop_->motion.states(); }
 
 bool Simulation::closed_loop() const {
-  return options_.record && world_.spec.controller.kind != "open_loop";
+  return options_.record && (world_.spec.controller.kind != "open_loop" || planned_);
 }
 
-bool Simulation::moving_obstacles() const {
-  return options_.record && loop_->motion.any_motion();
-}
+bool Simulation::moving_obstacles() const { return options_.record && loop_->motion.any_motion(); }
 
 // The start of a control period at time(): tracking figures, the goal, and what the controller
 // sees (the measurement is drawn even when the run is over, so the last state can be observed).
@@ -189,7 +186,8 @@ void Simulation::Advance(const Eigen::VectorXd& command, const ControlResult* re
   Loop& loop = *loop_;
   const double t = time();
   loop.plant.SetCommand(command);
-  if (closed_loop() && result != nullptr) {
+  if (options_.record && result != nullptr) {
+    planned_ = planned_ || !result->predicted_positions.empty() || !result->constraints.empty();
     for (size_t k = 0; k < result->predicted_positions.size(); ++k) {
       const Vec3& p = result->predicted_positions[k];
       const double row[] = {t, static_cast<double>(k), p.x(), p.y(), p.z()};
@@ -207,8 +205,8 @@ void Simulation::Advance(const Eigen::VectorXd& command, const ControlResult* re
   }
 
   const double h = loop.plant.substep();
-  const int n = static_cast<int>(
-      std::min<long>(substeps_per_period_, total_substeps_ - metrics_.steps));
+  const int n =
+      static_cast<int>(std::min<long>(substeps_per_period_, total_substeps_ - metrics_.steps));
   bool fault = false;
   loop.plant.Advance(n, [&] {
     if (fault) return;

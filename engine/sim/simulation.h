@@ -107,7 +107,9 @@ class Simulation {
   const std::string& plan_csv() const { return plan_csv_; }
   const std::string& constraints_csv() const { return constraints_csv_; }
   const std::string& obstacles_csv() const { return obstacles_csv_; }
-  bool closed_loop() const;       // plan.csv and constraints.csv belong to the run
+  // plan.csv and constraints.csv belong to the run: a closed-loop controller.kind, or plans were
+  // handed in.
+  bool closed_loop() const;
   bool moving_obstacles() const;  // obstacles.csv belongs to the run
   const std::string& log() const { return log_; }
   const RunMetrics& metrics() const { return metrics_; }
@@ -137,6 +139,7 @@ class Simulation {
   std::string log_;
   bool done_ = false;
   bool finished_ = false;
+  bool planned_ = false;  // some step came with a plan or constraints
   long total_substeps_ = 0;
   int substeps_per_period_ = 1;
   long output_every_ = 1;

@@ -9,8 +9,7 @@ namespace {
 
 class ExpectationsTest : public ::testing::Test {
  protected:
-  ExpectationsTest()
-      : trajectory_({"t", "u"}) {
+  ExpectationsTest() : trajectory_({"t", "u"}) {
     for (int i = 0; i <= 10; ++i) {
       const double row[] = {static_cast<double>(i), 1.0 + 0.1 * i};
       trajectory_.Append(row);
