@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "app/commands.h"
-#include "app/train_gp_command.h"
 #include "app/exit_codes.h"
+#include "app/train_gp_command.h"
 #include "engine/spec/load_world.h"
 
 namespace {

@@ -27,8 +27,9 @@ void PrepareOutputDirectory(const std::filesystem::path& dir) {
   }
   std::filesystem::remove(dir / ".auvsim-write-probe", error);
   for (std::string_view name :
-       {run_schema::kTrajectoryFile, run_schema::kPlanFile, run_schema::kConstraintsFile, run_schema::kObstaclesFile,
-        run_schema::kMetricsFile, run_schema::kLogFile, run_schema::kResolvedWorldFile}) {
+       {run_schema::kTrajectoryFile, run_schema::kPlanFile, run_schema::kConstraintsFile,
+        run_schema::kObstaclesFile, run_schema::kMetricsFile, run_schema::kLogFile,
+        run_schema::kResolvedWorldFile}) {
     std::filesystem::remove(dir / name, error);
   }
   for (std::string_view name : {"frames", "plots", "video.mp4"}) {

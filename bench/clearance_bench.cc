@@ -12,9 +12,9 @@
 #include "control/obstacles/mesh_constraints.h"
 #include "control/obstacles/mesh_ellipsoids.h"
 #include "engine/collision/hull_clearance.h"
-#include "engine/sim/clearance_scheduler.h"
 #include "engine/geometry/mesh_loader.h"
 #include "engine/geometry/pose.h"
+#include "engine/sim/clearance_scheduler.h"
 
 namespace auvsim {
 namespace {

@@ -1,6 +1,7 @@
 // MPC solve times on the closed loop (engine/sim/simulation.h: the 6-DOF plant, the world's
-// obstacles and noise; warm-started Ipopt, one solve per control period), for the three prediction models on the paper's worlds. Reports the solve-time median,
-// p95 and max, iterations and the closed-loop real-time factor (simulated / wall time).
+// obstacles and noise; warm-started Ipopt, one solve per control period), for the three prediction
+// models on the paper's worlds. Reports the solve-time median, p95 and max, iterations and the
+// closed-loop real-time factor (simulated / wall time).
 //   build-*/mpc_bench --benchmark_counters_tabular=true
 // Targets (brief): horizontal p=15 <= 3 ms, 3-D p=10 <= 5 ms, 6-DOF p=20 <= 10 ms median,
 // closed loop >= 50x real time. MUMPS is not thread-safe: benchmarks run one at a time.

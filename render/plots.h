@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/spec/world_spec.h"
 #include "engine/record/run_record.h"
+#include "engine/spec/world_spec.h"
 
 namespace auvsim {
 

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/record/run_record.h"
 #include "render/camera.h"
 #include "render/gl_context.h"
 #include "render/gl_drawer.h"
 #include "render/plots.h"
 #include "render/png_writer_pool.h"
-#include "engine/record/run_record.h"
 #include "render/video_encoder.h"
 
 namespace auvsim {

@@ -229,9 +229,10 @@ void SceneBuilder::AddObstacles(double time, Scene* scene) const {
     const ObstacleSpec& obstacle = world_.spec.obstacles[i];
     const int id = static_cast<int>(i);
     if (const auto* e = std::get_if<EllipsoidSpec>(&obstacle)) {
-      scene->meshes.push_back({primitives_.sphere,
-                               ScaledAt(record_.ObstaclePositionAt(id, time, e->position), e->radii),
-                               kObstacleColor, Material::kLit});
+      scene->meshes.push_back(
+          {primitives_.sphere,
+           ScaledAt(record_.ObstaclePositionAt(id, time, e->position), e->radii), kObstacleColor,
+           Material::kLit});
     } else if (const auto* c = std::get_if<CylinderSpec>(&obstacle)) {
       scene->meshes.push_back({primitives_.cylinder,
                                ScaledAt(record_.ObstaclePositionAt(id, time, c->position),
@@ -240,7 +241,8 @@ void SceneBuilder::AddObstacles(double time, Scene* scene) const {
     } else if (const auto* m = std::get_if<MeshSpec>(&obstacle)) {
       if (i >= world_.meshes.size() || !world_.meshes[i]) continue;  // not loaded: nothing to draw
       scene->meshes.push_back(
-          {world_.meshes[i], Pose(record_.ObstaclePositionAt(id, time, m->position), m->orientation),
+          {world_.meshes[i],
+           Pose(record_.ObstaclePositionAt(id, time, m->position), m->orientation),
            kMeshObstacleColor, Material::kLit});
     }
   }

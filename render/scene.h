@@ -9,8 +9,8 @@
 
 #include "engine/geometry/myring_hull.h"
 #include "engine/geometry/triangle_mesh.h"
-#include "engine/world/world.h"
 #include "engine/record/run_record.h"
+#include "engine/world/world.h"
 
 namespace auvsim {
 

@@ -7,9 +7,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 build_dir=$root/build-fuzz
-CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DAUVSIM_FUZZ=ON -DAUVSIM_BUILD_TESTS=OFF -DAUVSIM_BUILD_BENCH=OFF > /dev/null
-cmake --build "$build_dir" --target world_loader_fuzz -j"$(nproc)"
+(cd "$root" && cmake --preset fuzz > /dev/null && cmake --build --preset fuzz -j"$(nproc)")
 
 corpus=$build_dir/corpus
 mkdir -p "$corpus"

@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config ninja-build clang libclang-rt-14-dev python3
+  build-essential cmake pkg-config ninja-build clang libclang-rt-14-dev clang-format git python3
   libbullet-dev libeigen3-dev coinor-libipopt-dev libfcl-dev libccd-dev
   libosmesa6-dev libassimp-dev libstb-dev libyaml-cpp-dev
   libplplot-dev plplot-driver-cairo ffmpeg

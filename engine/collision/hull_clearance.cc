@@ -395,7 +395,7 @@ HullClearance::HullClearance(HullClearance&&) noexcept = default;
 HullClearance& HullClearance::operator=(HullClearance&&) noexcept = default;
 
 ClearanceSample HullClearance::Measure(const VehicleState& s, const ObstacleStates& obstacles,
-                                          double time) const {
+                                       double time) const {
   Vec3 center;
   const Segment axis = impl_->HullAxis(s, &center);
   ClearanceSample best = impl_->Seabed(axis);
@@ -424,7 +424,7 @@ ClearanceSample HullClearance::Measure(const VehicleState& s, const ObstacleStat
 }
 
 ClearanceSample HullClearance::MeasureObstacle(const VehicleState& s,
-                                                  const ObstacleState& obstacle) const {
+                                               const ObstacleState& obstacle) const {
   Vec3 center;
   return impl_->One(impl_->HullAxis(s, &center), obstacle);
 }

@@ -5,8 +5,8 @@
 #include <limits>
 #include <numbers>
 
-#include "engine/record/run_schema.h"
 #include "engine/record/csv_table.h"
+#include "engine/record/run_schema.h"
 
 namespace auvsim {
 namespace {

@@ -41,8 +41,8 @@ inline constexpr std::array<std::string_view, 12> kStateColumns = {
     "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r"};
 inline constexpr std::array<std::string_view, 3> kUnderactuatedInputs = {"thrust", "rudder",
                                                                          "stern"};
-inline constexpr std::array<std::string_view, 6> kFullyActuatedInputs = {
-    "tau_x", "tau_y", "tau_z", "tau_k", "tau_m", "tau_n"};
+inline constexpr std::array<std::string_view, 6> kFullyActuatedInputs = {"tau_x", "tau_y", "tau_z",
+                                                                         "tau_k", "tau_m", "tau_n"};
 inline constexpr std::string_view kClearance = "clearance_m";
 inline constexpr std::array<std::string_view, 3> kReferenceColumns = {"ref_x", "ref_y", "ref_z"};
 
@@ -64,7 +64,8 @@ inline std::vector<std::string_view> TrajectoryColumns(bool fully_actuated, bool
   columns.insert(columns.end(), kStateColumns.begin(), kStateColumns.end());
   for (std::string_view input : InputColumns(fully_actuated)) columns.push_back(input);
   columns.push_back(kClearance);
-  if (has_reference) columns.insert(columns.end(), kReferenceColumns.begin(), kReferenceColumns.end());
+  if (has_reference)
+    columns.insert(columns.end(), kReferenceColumns.begin(), kReferenceColumns.end());
   return columns;
 }
 

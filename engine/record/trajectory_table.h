@@ -13,7 +13,9 @@ class TrajectoryTable {
   explicit TrajectoryTable(std::vector<std::string> columns);
 
   void Append(const double* row);
-  void Set(size_t row, int column, double value) { values_[row * columns_.size() + column] = value; }
+  void Set(size_t row, int column, double value) {
+    values_[row * columns_.size() + column] = value;
+  }
   // Index of a column, or -1.
   int Column(std::string_view name) const;
   size_t rows() const { return values_.size() / columns_.size(); }

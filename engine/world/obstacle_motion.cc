@@ -15,7 +15,9 @@ InitialPose PoseOf(const ObstacleSpec& obstacle) {
   constexpr ObstacleKind kKinds[] = {ObstacleKind::kEllipsoid, ObstacleKind::kCylinder,
                                      ObstacleKind::kMesh};
   return std::visit(
-      [&](const auto& o) { return InitialPose{kKinds[obstacle.index()], o.position, o.motion}; },
+      [&](const auto& o) {
+        return InitialPose{kKinds[obstacle.index()], o.position, o.motion};
+      },
       obstacle);
 }
 

@@ -7,9 +7,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "app/output_dir.h"
 #include "engine/record/atomic_file.h"
 #include "engine/record/csv_writer.h"
-#include "app/output_dir.h"
 
 namespace auvsim {
 namespace {
