@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "control/gp/gp_mpc_controller.h"
+#include "control/gp_mpc/gp_mpc_controller.h"
 #include "control/mpc/mpc_controller.h"
 #include "control/open_loop_controller.h"
 

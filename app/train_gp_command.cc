@@ -6,30 +6,27 @@
 
 #include "app/exit_codes.h"
 #include "control/gp/gp_model_io.h"
-#include "control/gp/residual_training.h"
+#include "control/gp_mpc/residual_training.h"
 #include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
+#include "engine/spec/validate.h"
 #include "engine/world/world.h"
 
 namespace auvsim {
 
 int TrainGpCommand(const CommandLine& cl) {
-  const World world = CompileWorld(LoadWorldFile(cl.positional[0], cl.overrides));
+  LoadedWorld loaded = LoadWorldFile(cl.positional[0], cl.overrides);
+  // Configuration mistakes are input errors (SpecError); failures while fitting are internal.
+  ValidateResidualTraining(loaded.spec, loaded.locations);
+  const World world = CompileWorld(std::move(loaded));
   const WorldSpec& spec = world.spec;
-  // Configuration mistakes are input errors; failures while fitting propagate as internal.
-  try {
-    const ResidualSampler check_model_and_actuation(world);
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "error: train-gp: %s\n", e.what());
-    return kExitBadInput;
-  }
   const GpSpec& gp = spec.controller.gp;
   if (!cl.quiet) {
     std::printf(
         "train-gp: exciting the plant for %.1f s (model %s), fitting %d points, %d "
         "inducing, %d restarts\n",
-        gp.excitation_duration, spec.controller.mpc.model.c_str(), gp.training_points,
-        gp.inducing_points, gp.restarts);
+        gp.excitation_duration, std::string(InfoOf(spec.controller.mpc.model).name).c_str(),
+        gp.training_points, gp.inducing_points, gp.restarts);
   }
   const auto start = std::chrono::steady_clock::now();
   GpTrainingReport report;

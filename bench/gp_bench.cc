@@ -13,9 +13,9 @@
 #include <benchmark/benchmark.h>
 
 #include "control/gp/gp_model.h"
-#include "control/gp/gp_mpc_controller.h"
-#include "control/gp/gp_residual_model.h"
 #include "control/gp/seeded_uniform.h"
+#include "control/gp_mpc/gp_mpc_controller.h"
+#include "control/gp_mpc/gp_residual_model.h"
 #include "control/mpc/mpc_controller.h"
 #include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
@@ -147,8 +147,8 @@ void BM_ClosedLoopSolve(benchmark::State& state) {
   const std::shared_ptr<const ResidualGpSlot> residual = with_gp ? CachedResidual(pair) : nullptr;
   std::map<std::string, std::map<std::string, double>> metrics;
   for (auto _ : state) {
-    Simulation simulation(world,
-                          with_gp ? MakeMpcController(world, residual) : MakeMpcController(world));
+    Simulation simulation(
+        world, with_gp ? MakeResidualMpcController(world, residual) : MakeMpcController(world));
     for (int k = 0; k < 150 && !simulation.done(); ++k) simulation.Step();
     metrics = simulation.Finish().controller_metrics;
   }

@@ -244,18 +244,11 @@ struct Panel {
   double upper = std::numeric_limits<double>::infinity();
 };
 
-// MPC state bounds by name, for the prediction models documented in load_world.h.
+// MPC state bounds by name, in the prediction model's state order.
 void ApplyStateBounds(const WorldSpec& spec, std::vector<Panel>* panels) {
   const ControllerSpec& controller = spec.controller;
   if (controller.kind == "open_loop") return;
-  std::vector<std::string> order;
-  if (controller.mpc.model == "horizontal") {
-    order = {"u", "v", "r", "x", "y", "psi"};
-  } else if (controller.mpc.model == "3d") {
-    order = {"u", "v", "w", "q", "r", "x", "y", "z", "theta", "psi"};
-  } else {
-    order = {"u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi"};
-  }
+  const std::vector<std::string_view> order = InfoOf(controller.mpc.model).StateNames();
   const Eigen::VectorXd& lo = controller.mpc.state_min;
   const Eigen::VectorXd& hi = controller.mpc.state_max;
   for (Panel& panel : *panels) {

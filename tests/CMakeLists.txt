@@ -33,7 +33,9 @@ auvsim_room_tests(spec_tests DIRS engine/spec LINK auvsim_spec)
 auvsim_room_tests(engine_tests
   DIRS engine/plant engine/geometry engine/world engine/collision engine/record engine/sim
   LINK auvsim_engine auvsim_test_support)
-auvsim_room_tests(control_tests DIRS control LINK auvsim_control)
+auvsim_room_tests(control_tests
+  DIRS control/gp control/gp_mpc control/models control/mpc control/obstacles
+  LINK auvsim_control)
 auvsim_room_tests(render_tests DIRS render LINK auvsim_render auvsim_test_support)
 auvsim_room_tests(app_tests DIRS app LINK auvsim_app)
 

@@ -1,33 +1,36 @@
 #pragma once
 // The MPC controller (controller.kind "mpc"): one Ipopt problem over the prediction model named
-// by controller.mpc.model, obstacle selection and sound hull inflation, warm starts, fallbacks.
-//  tracking_6dof: inputs are body accelerations u'; the plant gets the generalized force from
-//                 dynamic inversion tau = M u' - F(nu, eta) with the nominal model (eq. 37),
-//                 clamped to actuation.tau_min/max (needs a fully actuated vehicle).
-//  horizontal:    inputs [T_prop, delta_r]; the stern planes hold the depth (DepthAutopilot).
-//  3d:            inputs [T_prop, delta_r, delta_s].
+// by controller.mpc.model, composed of MpcConfigFromSpec (the fixed problem), Guidance (the
+// reference along the horizon), ObstacleConstraints (the per-stage obstacle constraints),
+// MpcSolver (Ipopt with warm starts) and ModelCommand (model input -> plant command: dynamic
+// inversion for tracking_6dof, a depth autopilot's stern plane for horizontal).
 // A failed solve applies the previous plan shifted by the steps since it was computed (or, with
 // no plan, the previous input / zero acceleration), is counted and logged.
 
+#include <functional>
 #include <memory>
+#include <vector>
 
+#include "control/mpc/mpc_nlp.h"
+#include "control/mpc/mpc_problem.h"
 #include "engine/sim/controller.h"
 
 namespace auvsim {
 
 struct World;
-struct ResidualGpSlot;
 
-// Throws std::runtime_error when the world cannot be controlled this way (wrong actuation kind,
-// wrongly sized weights or bounds).
-std::unique_ptr<Controller> MakeMpcController(const World& world);
-// GP-MPC: the same controller predicting with nominal + `residual` GP mean (eq. 54, exact
-// derivatives through the mean); the GP must follow ResidualLayoutFor(controller.mpc.model).
-// It reads the slot's current GP at every solve (online updates replace it between solves).
-// With controller.gp.tightening_sigmas > 0 the obstacle constraints are tightened by the GP
-// variance propagated along the stored plan (control/gp/plan_uncertainty.h).
-// Throws std::runtime_error for a GP of the wrong size.
-std::unique_ptr<Controller> MakeMpcController(const World& world,
-                                              std::shared_ptr<const ResidualGpSlot> residual);
+// What an extension of the MPC (GP-MPC, control/gp_mpc) replaces: the NLP it solves, and the
+// growth of the obstacles along the horizon.
+struct MpcExtension {
+  // The NLP over the extended prediction model (the nominal model's when empty).
+  std::function<MpcNlpBase*(const MpcConfig&)> make_nlp;
+  // Obstacle growth (m) at stages 0..horizon from the stored plan, whose stage 0 is
+  // `steps_since_solution` steps old; empty: no growth. Called only while a plan is stored.
+  std::function<std::vector<double>(const MpcNlpBase& nlp, int steps_since_solution)>
+      obstacle_growth;
+};
+
+// The world was validated by the loader: sizes and actuation fit the prediction model.
+std::unique_ptr<Controller> MakeMpcController(const World& world, MpcExtension extension = {});
 
 }  // namespace auvsim

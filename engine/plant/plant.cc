@@ -1,4 +1,5 @@
 #include "engine/plant/plant.h"
+#include "engine/common/assert.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,10 +59,10 @@ Vec3 EulerFromRotation(const Mat3& r) {
 
 double Clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
 
-void CheckLimit(const LimitSpec& l, const char* name) {
-  if (!(l.min <= l.max) || !std::isfinite(l.min) || !std::isfinite(l.max) || !(l.rate >= 0.0)) {
-    throw std::invalid_argument(std::string("Plant: invalid actuator limits for ") + name);
-  }
+void AssertLimit(const LimitSpec& l, const char* name) {
+  AUVSIM_ASSERT(
+      l.min <= l.max && std::isfinite(l.min) && std::isfinite(l.max) && l.rate >= 0.0,
+      std::string("the loader checked the ") + name + " limits (finite min <= max, rate >= 0)");
 }
 
 }  // namespace
@@ -119,23 +120,21 @@ Plant::Impl::Impl(const VehicleSpec& vehicle, const EnvironmentSpec& environment
       rng(seed),
       hull_capsule(vehicle.hull.diameter / 2,
                    std::max(vehicle.hull.length - vehicle.hull.diameter, 0.0)) {
-  if (!(physics.rate > 0.0) || !std::isfinite(physics.rate)) {
-    throw std::invalid_argument("Plant: physics.rate must be positive");
-  }
-  if (actuation.kind != "underactuated" && actuation.kind != "fully_actuated") {
-    throw std::invalid_argument("Plant: unknown actuation kind '" + actuation.kind + "'");
-  }
-  if (!current_mean.allFinite()) throw std::invalid_argument("Plant: current must be finite");
+  // The loader validated the spec; these are its guarantees the plant relies on.
+  AUVSIM_ASSERT(physics.rate > 0.0 && std::isfinite(physics.rate),
+                "the loader checked physics.rate is positive and finite");
+  AUVSIM_ASSERT(fully_actuated || actuation.kind == "underactuated",
+                "the loader checked vehicle.actuation.kind is a known kind");
+  AUVSIM_ASSERT(current_mean.allFinite(), "the loader checked the current is finite");
   if (fully_actuated) {
-    if (!(actuation.tau_min.array() <= actuation.tau_max.array()).all()) {
-      throw std::invalid_argument("Plant: tau_min must not exceed tau_max");
-    }
+    AUVSIM_ASSERT((actuation.tau_min.array() <= actuation.tau_max.array()).all(),
+                  "the loader checked tau_min <= tau_max");
     command = Vec6::Zero().cwiseMax(actuation.tau_min).cwiseMin(actuation.tau_max);
     applied.tau = command;
   } else {
-    CheckLimit(actuation.thrust, "thrust");
-    CheckLimit(actuation.rudder, "rudder");
-    CheckLimit(actuation.stern, "stern");
+    AssertLimit(actuation.thrust, "thrust");
+    AssertLimit(actuation.rudder, "rudder");
+    AssertLimit(actuation.stern, "stern");
     command = Eigen::Vector3d(Clamp(0.0, actuation.thrust.min, actuation.thrust.max),
                               Clamp(0.0, actuation.rudder.min, actuation.rudder.max),
                               Clamp(0.0, actuation.stern.min, actuation.stern.max));
@@ -163,7 +162,7 @@ Plant::Impl::Impl(const VehicleSpec& vehicle, const EnvironmentSpec& environment
   hull.addChildShape(hull_offset, &hull_capsule);
 
   const VehicleState initial = vehicle.initial.ToState();
-  if (!ToVec12(initial).allFinite()) throw std::invalid_argument("Plant: initial state not finite");
+  AUVSIM_ASSERT(ToVec12(initial).allFinite(), "the loader checked the initial state is finite");
   const Mat3 rotation = RotationFromEuler(initial.euler);
   btTransform start(ToBulletMatrix(rotation), ToBulletVector(initial.position));
   btRigidBody::btRigidBodyConstructionInfo info(body_mass, nullptr, &hull,

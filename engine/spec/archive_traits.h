@@ -1,6 +1,7 @@
 #pragma once
 // Type traits shared by the archives that walk the Serialize visitors.
 
+#include <concepts>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,9 +40,16 @@ template <class T>
 inline constexpr bool kIsNumber =
     std::is_same_v<T, double> || std::is_same_v<T, int> || std::is_same_v<T, unsigned>;
 
+// An enum read and written by name: `EnumNames(value)` (found by ADL next to the enum) lists
+// the names in enum order, starting at 0.
+template <class T>
+concept NamedEnum = std::is_enum_v<T> && requires(T v) {
+  { EnumNames(v) } -> std::convertible_to<const std::vector<std::string_view>&>;
+};
+
 template <class T>
 inline constexpr bool kIsScalar =
-    kIsNumber<T> || std::is_same_v<T, bool> || std::is_same_v<T, std::string>;
+    kIsNumber<T> || std::is_same_v<T, bool> || std::is_same_v<T, std::string> || NamedEnum<T>;
 
 // Element type after peeling optional and std::vector (Eigen vectors peel to double).
 template <class T>

@@ -60,14 +60,4 @@ LoadedWorld LoadWorldString(std::string_view yaml, const std::string& display_na
 // The fully resolved world (every default filled in) as YAML that loads back to the same spec.
 std::string WriteWorldYaml(const WorldSpec& spec);
 
-// Sizes of the MPC prediction models, used to validate Q, R, S and the bounds.
-struct MpcModelDims {
-  int states = 0;
-  int inputs = 0;
-};
-// tracking_6dof: x = [u v w p q r x y z phi theta psi], u' in R^6 (accelerations).
-// horizontal:    x = [u v r x y psi], u = [T_prop, delta_r].
-// 3d:            x = [u v w q r x y z theta psi], u = [T_prop, delta_r, delta_s].
-MpcModelDims MpcDims(std::string_view model);
-
 }  // namespace auvsim

@@ -130,6 +130,8 @@ class ReadArchive {
       FailIf(ParseString(node, &v), node, path);
       (CheckText(v, node, path, checks), ...);
       *out = std::move(v);
+    } else if constexpr (archive::NamedEnum<T>) {
+      ReadEnum(node, path, out);
     } else if constexpr (archive::IsEigenVector<T>::value) {
       ReadEigen(node, path, out, checks...);
     } else if constexpr (archive::IsStdVector<T>::value) {
@@ -147,6 +149,22 @@ class ReadArchive {
     } else {
       ReadStruct(node, path, out);
     }
+  }
+
+  template <class E>
+  static void ReadEnum(const ConfigNode& node, const std::string& path, E* out) {
+    std::string v;
+    FailIf(ParseString(node, &v), node, path);
+    const std::vector<std::string_view>& names = EnumNames(E{});
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (v == names[i]) {
+        *out = static_cast<E>(i);
+        return;
+      }
+    }
+    Fail(node.location, path,
+         "expected one of " + JoinWords(names) + ", got " + DescribeNode(node) +
+             DidYouMean(v, names));
   }
 
   template <int N, class... C>

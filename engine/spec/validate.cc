@@ -1,6 +1,7 @@
-#include "engine/record/run_schema.h"
 #include "engine/spec/validate.h"
+#include "engine/record/run_schema.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <variant>
@@ -88,7 +89,8 @@ class Validator {
       const std::string name = "obstacles[" + std::to_string(i) + "]";
       if (const auto* e = std::get_if<EllipsoidSpec>(&spec_.obstacles[i])) {
         if (((p - e->position).array() / e->radii.array()).matrix().squaredNorm() <= 1.0) {
-          return name + " (ellipsoid at " + Vector(e->position) + ", radii " + Vector(e->radii) + ")";
+          return name + " (ellipsoid at " + Vector(e->position) + ", radii " + Vector(e->radii) +
+                 ")";
         }
       } else if (const auto* c = std::get_if<CylinderSpec>(&spec_.obstacles[i])) {
         const double dx = (p.x() - c->position.x()) / c->radii.x();
@@ -145,6 +147,30 @@ class Validator {
     }
     if (c.kind == "open_loop") CheckSchedule();
     if (c.kind == "mpc" || c.kind == "gp_mpc") CheckMpc();
+    if (c.kind == "gp_mpc") CheckResidualTraining();
+  }
+
+ public:
+  // What GP residual training needs (train-gp runs it on any world): the prediction model fits
+  // the actuation and the excitation spans at least two control periods.
+  void CheckResidualTraining() const {
+    const ControllerSpec& c = spec_.controller;
+    CheckModelActuation(InfoOf(c.mpc.model));
+    if (static_cast<int>(c.gp.excitation_duration / c.period) < 2) {
+      Fail("controller.gp.excitation_duration", "expected at least two control periods (" +
+                                                    FormatDouble(2 * c.period) + " s), got " +
+                                                    FormatDouble(c.gp.excitation_duration));
+    }
+  }
+
+ private:
+  void CheckModelActuation(const PredictionModelInfo& model) const {
+    const ActuationSpec& actuation = spec_.vehicle.actuation;
+    if (actuation.kind != model.actuation) {
+      Fail("controller.mpc.model", "expected a model for " + actuation.kind + " actuation, got '" +
+                                       std::string(model.name) + "' (needs " +
+                                       std::string(model.actuation) + ")");
+    }
   }
 
   void CheckSchedule() const {
@@ -164,32 +190,51 @@ class Validator {
 
   void CheckMpc() const {
     const MpcSpec& mpc = spec_.controller.mpc;
-    const std::string& actuation = spec_.vehicle.actuation.kind;
-    const std::string needed = mpc.model == "tracking_6dof" ? "fully_actuated" : "underactuated";
-    if (actuation != needed) {
-      Fail("controller.mpc.model", "expected a model for " + actuation + " actuation, got '" +
-                                       mpc.model + "' (needs " + needed + ")");
-    }
-    const MpcModelDims dims = MpcDims(mpc.model);
-    const std::string states = "state of the " + mpc.model + " model";
-    const std::string inputs = "input of the " + mpc.model + " model";
+    const PredictionModelInfo& model = InfoOf(mpc.model);
+    CheckModelActuation(model);
+    const std::string states = "state of the " + std::string(model.name) + " model";
+    const std::string inputs = "input of the " + std::string(model.name) + " model";
     const std::string p = "controller.mpc.";
-    CheckSize(p + "Q", mpc.Q, dims.states, states);
-    CheckSize(p + "R", mpc.R, dims.inputs, inputs);
-    CheckSize(p + "S", mpc.S, dims.inputs, inputs);
-    // Empty state bounds mean unconstrained; empty input bounds of the underactuated models
-    // mean the actuator limits. The tracking model's inputs (accelerations) need explicit ones.
-    const bool inputs_required = mpc.model == "tracking_6dof";
+    CheckSize(p + "Q", mpc.Q, model.states(), states);
+    CheckSize(p + "R", mpc.R, model.inputs(), inputs);
+    CheckSize(p + "S", mpc.S, model.inputs(), inputs);
+    // Empty state bounds mean unconstrained; empty input bounds of models whose inputs are
+    // actuator commands mean the actuator limits. Accelerations need explicit bounds.
+    const bool inputs_required = !model.InputBoundsFromActuators();
     if (inputs_required || mpc.input_min.size() > 0) {
-      CheckSize(p + "input_min", mpc.input_min, dims.inputs, inputs);
+      CheckSize(p + "input_min", mpc.input_min, model.inputs(), inputs);
     }
     if (inputs_required || mpc.input_max.size() > 0) {
-      CheckSize(p + "input_max", mpc.input_max, dims.inputs, inputs);
+      CheckSize(p + "input_max", mpc.input_max, model.inputs(), inputs);
     }
-    if (mpc.state_min.size() > 0) CheckSize(p + "state_min", mpc.state_min, dims.states, states);
-    if (mpc.state_max.size() > 0) CheckSize(p + "state_max", mpc.state_max, dims.states, states);
+    if (mpc.state_min.size() > 0) CheckSize(p + "state_min", mpc.state_min, model.states(), states);
+    if (mpc.state_max.size() > 0) CheckSize(p + "state_max", mpc.state_max, model.states(), states);
     CheckBounds(p + "input_min", mpc.input_min, "input_max", mpc.input_max);
     CheckBounds(p + "state_min", mpc.state_min, "state_max", mpc.state_max);
+    if (model.InputBoundsFromActuators()) CheckInputBoundsMeetActuators(model);
+  }
+
+  // The MPC's input bounds intersected with the actuator limits (what the controller applies)
+  // must leave some input.
+  void CheckInputBoundsMeetActuators(const PredictionModelInfo& model) const {
+    const MpcSpec& mpc = spec_.controller.mpc;
+    const ActuationSpec& a = spec_.vehicle.actuation;
+    const LimitSpec* limits[] = {&a.thrust, &a.rudder, &a.stern};
+    for (int i = 0; i < model.inputs(); ++i) {
+      const double lo =
+          mpc.input_min.size() ? std::max(limits[i]->min, mpc.input_min[i]) : limits[i]->min;
+      const double hi =
+          mpc.input_max.size() ? std::min(limits[i]->max, mpc.input_max[i]) : limits[i]->max;
+      if (lo > hi) {
+        const bool min_too_high = mpc.input_min.size() && mpc.input_min[i] > limits[i]->max;
+        const std::string key = min_too_high ? "input_min" : "input_max";
+        Fail(Index("controller.mpc." + key, i),
+             "expected bounds overlapping the " + std::string(model.input_names[i]) +
+                 " actuator limits [" + FormatDouble(limits[i]->min) + ", " +
+                 FormatDouble(limits[i]->max) + "], got [" + FormatDouble(lo) + ", " +
+                 FormatDouble(hi) + "] after intersecting");
+      }
+    }
   }
 
   void CheckRender() const {
@@ -241,6 +286,10 @@ class Validator {
 
 void ValidateWorld(const WorldSpec& spec, const SourceMap& locations) {
   Validator(spec, locations).Run();
+}
+
+void ValidateResidualTraining(const WorldSpec& spec, const SourceMap& locations) {
+  Validator(spec, locations).CheckResidualTraining();
 }
 
 }  // namespace auvsim

@@ -15,6 +15,7 @@
 
 #include "engine/common/types.h"
 #include "engine/spec/checks.h"
+#include "engine/spec/prediction_models.h"
 #include "engine/spec/remus100_coefficients.h"
 
 namespace auvsim {
@@ -186,7 +187,7 @@ struct MotionSpec {
 struct EllipsoidSpec {
   static constexpr const char* kKey = "ellipsoid";
   Vec3 position = Vec3::Zero();  // NED centre
-  Vec3 radii = Vec3::Ones();  // semi-axes along NED x, y, z
+  Vec3 radii = Vec3::Ones();     // semi-axes along NED x, y, z
   MotionSpec motion;
 
   template <class Archive>
@@ -349,8 +350,8 @@ struct IpoptSpec {
 };
 
 struct MpcSpec {
-  // "tracking_6dof" (paper §3.1, eq. 20-37), "horizontal" (eq. 8-19, 38-42), "3d" (§4.4).
-  std::string model = "horizontal";
+  // The prediction model, by its name in the table of engine/spec/prediction_models.h.
+  PredictionModel model = PredictionModel::kHorizontal;
   int horizon = 15;   // p
   Eigen::VectorXd Q;  // state-error weights, one per model state (paper order)
   Eigen::VectorXd R;  // input weights
@@ -372,7 +373,7 @@ struct MpcSpec {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("model", &model, check::OneOf{"tracking_6dof", "horizontal", "3d"});
+    a->Visit("model", &model);
     a->Visit("horizon", &horizon, check::InRange{1, 500});
     a->Visit("Q", &Q, check::NonNegative{});
     a->Visit("R", &R, check::NonNegative{});

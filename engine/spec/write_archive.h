@@ -99,6 +99,8 @@ class WriteArchive {
       return value ? "true" : "false";
     } else if constexpr (std::is_same_v<T, std::string>) {
       return QuoteYamlString(value);
+    } else if constexpr (archive::NamedEnum<T>) {
+      return QuoteYamlString(EnumNames(value)[static_cast<size_t>(value)]);
     } else if constexpr (archive::kIsNumber<T>) {
       return std::to_string(value);
     } else if constexpr (archive::IsEigenVector<T>::value) {

@@ -41,7 +41,7 @@ World MakeTestWorld() {
   spec.mission.reference.points = {Vec3(0, 0, 5), Vec3(30, 0, 5)};
   spec.mission.reference.speed = 1.5;
   spec.controller.kind = "mpc";
-  spec.controller.mpc.model = "horizontal";
+  spec.controller.mpc.model = PredictionModel::kHorizontal;
   spec.controller.mpc.state_min =
       (Eigen::VectorXd(6) << 0, -1, -0.3, -kInf, -kInf, -kInf).finished();
   spec.controller.mpc.state_max = (Eigen::VectorXd(6) << 2, 1, 0.3, kInf, kInf, kInf).finished();

@@ -185,12 +185,16 @@ TEST(Plant, RejectsBadInput) {
   EXPECT_THROW(plant.SetCommand(Eigen::VectorXd::Zero(6)), std::invalid_argument);
   EXPECT_THROW(plant.SetCommand(Eigen::Vector3d(std::nan(""), 0, 0)), std::invalid_argument);
   EXPECT_THROW(plant.Advance(-1), std::invalid_argument);
+}
+
+// A spec the loader would reject is a bug by the time it reaches the plant: an invariant fails.
+TEST(Plant, AssertsTheLoadersInvariants) {
   VehicleSpec bad_limits;
   bad_limits.actuation.rudder = {0.3, -0.3, 0.0};
-  EXPECT_THROW(Plant(bad_limits, EnvironmentSpec{}, PhysicsSpec{}, 1), std::invalid_argument);
+  EXPECT_THROW(Plant(bad_limits, EnvironmentSpec{}, PhysicsSpec{}, 1), std::logic_error);
   VehicleSpec bad_kind;
   bad_kind.actuation.kind = "sail";
-  EXPECT_THROW(Plant(bad_kind, EnvironmentSpec{}, PhysicsSpec{}, 1), std::invalid_argument);
+  EXPECT_THROW(Plant(bad_kind, EnvironmentSpec{}, PhysicsSpec{}, 1), std::logic_error);
 }
 
 // First-order Gauss-Markov: stationary std sigma and lag correlation exp(-lag / tc).

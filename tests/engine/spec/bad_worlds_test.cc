@@ -281,6 +281,23 @@ const std::vector<BadWorld>& Cases() {
        "controller.mpc.model",
        "a model for underactuated actuation",
        "'tracking_6dof' (needs fully_actuated)"},
+      {"MpcInputBoundsOutsideActuatorLimits",
+       "controller:\n  kind: mpc\n  mpc:\n    model: horizontal\n    Q: [1, 1, 1, 1, 1, 1]\n"
+       "    R: [0.1, 0.1]\n    S: [0.01, 0.01]\n    input_min: [0, 0.3]\n"
+       "    input_max: [9, 0.4]\n",
+       {},
+       "bad.yaml:8:20",
+       "controller.mpc.input_min[1]",
+       "bounds overlapping the rudder actuator limits [-0.2374, 0.2374]",
+       "[0.3, 0.2374] after intersecting"},
+      {"GpExcitationShorterThanTwoPeriods",
+       "controller:\n  kind: gp_mpc\n  mpc:\n    model: horizontal\n    Q: [1, 1, 1, 1, 1, 1]\n"
+       "    R: [0.1, 0.1]\n    S: [0.01, 0.01]\n  gp:\n    excitation_duration: 0.15\n",
+       {},
+       "bad.yaml:9:5",
+       "controller.gp.excitation_duration",
+       "at least two control periods (0.2 s)",
+       "0.15"},
       {"ScheduleInputCount",
        "controller:\n  schedule:\n    - {t: 0, inputs: [1, 0, 0]}\n    - {t: 5, inputs: [1, 0]}\n",
        {},

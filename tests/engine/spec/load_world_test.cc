@@ -171,15 +171,5 @@ TEST(LoadWorld, TrackingMpcNeedsInputBounds) {
   }
 }
 
-TEST(MpcDims, MatchesThePaperModels) {
-  EXPECT_EQ(MpcDims("tracking_6dof").states, 12);
-  EXPECT_EQ(MpcDims("tracking_6dof").inputs, 6);
-  EXPECT_EQ(MpcDims("horizontal").states, 6);
-  EXPECT_EQ(MpcDims("horizontal").inputs, 2);
-  EXPECT_EQ(MpcDims("3d").states, 10);
-  EXPECT_EQ(MpcDims("3d").inputs, 3);
-  EXPECT_EQ(MpcDims("unknown").states, 0);
-}
-
 }  // namespace
 }  // namespace auvsim

@@ -1,4 +1,4 @@
-// GP-MPC (control/gp/gp_mpc_controller.h): with a learned residual the MPC's one-step
+// GP-MPC (control/gp_mpc/gp_mpc_controller.h): with a learned residual the MPC's one-step
 // prediction is closer to a mismatched plant than the nominal model, and the gp_mpc controller
 // trains or loads its GP, solves, reports "gp" metrics and rejects unusable model files.
 
@@ -9,16 +9,16 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/sim/controller.h"
 #include "control/depth_autopilot.h"
 #include "control/gp/gp_model_io.h"
-#include "control/gp/gp_mpc_controller.h"
-#include "control/gp/gp_residual_model.h"
-#include "control/gp/residual_training.h"
 #include "control/gp/seeded_uniform.h"
+#include "control/gp_mpc/gp_mpc_controller.h"
+#include "control/gp_mpc/gp_residual_model.h"
+#include "control/gp_mpc/residual_training.h"
 #include "control/models/horizontal_model.h"
 #include "control/models/model_coefficients.h"
 #include "engine/plant/plant.h"
+#include "engine/sim/controller.h"
 #include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
@@ -27,7 +27,8 @@ namespace auvsim {
 namespace {
 
 World LoadWorld(const std::string& relative, const std::vector<std::string>& overrides = {}) {
-  return CompileWorld(LoadWorldFile(std::filesystem::path(AUVSIM_SOURCE_DIR) / relative, overrides));
+  return CompileWorld(
+      LoadWorldFile(std::filesystem::path(AUVSIM_SOURCE_DIR) / relative, overrides));
 }
 
 struct Transition {
@@ -94,7 +95,7 @@ TEST(GpMpcPredictionTest, GpResidualPredictsAFouledPlantBetterThanTheNominalMode
       spec.controller.period);
 
   const std::vector<Transition> train = Excite(world, fouled, 120.0, 1, true);
-  const ResidualLayout layout = ResidualLayoutFor("horizontal");
+  const ResidualLayout layout = ResidualLayoutFor(PredictionModel::kHorizontal);
   const int n = static_cast<int>(train.size());
   Eigen::MatrixXd z(n, 5), d(n, 3);
   for (int i = 0; i < n; ++i) {
@@ -181,7 +182,7 @@ TEST(GpMpcControllerTest, LoadsAModelFileAndRejectsUnusableOnes) {
   EXPECT_EQ(metrics["gp"]["training_points"], 150);
 
   // A GP for the 3-D model does not fit the horizontal MPC.
-  const ResidualLayout layout_3d = ResidualLayoutFor("3d");
+  const ResidualLayout layout_3d = ResidualLayoutFor(PredictionModel::k3d);
   std::mt19937 generator(5);
   Eigen::MatrixXd z(40, 8), d(40, 5);
   for (int i = 0; i < z.size(); ++i) z.data()[i] = SeededUniform(&generator);
@@ -304,7 +305,7 @@ TEST(GpResidualTrainingTest, ResidualIsMeasuredAgainstTheNominalCoefficients) {
 // step at the surge bound, with the paper's u'_min = 0 (no braking). The GP-MPC then applies
 // the nominal MPC's solution, counts and logs it.
 TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeasible) {
-  const ResidualLayout layout = ResidualLayoutFor("tracking_6dof");
+  const ResidualLayout layout = ResidualLayoutFor(PredictionModel::kTracking6Dof);
   std::mt19937 generator(9);
   Eigen::MatrixXd z(80, 12), d(80, 6);
   for (int i = 0; i < 80; ++i) {

@@ -1,4 +1,4 @@
-#include "control/gp/gp_mpc_controller.h"
+#include "control/gp_mpc/gp_mpc_controller.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,9 +10,12 @@
 
 #include "control/gp/gp_error.h"
 #include "control/gp/gp_model_io.h"
-#include "control/gp/gp_residual_model.h"
-#include "control/gp/residual_training.h"
+#include "control/gp_mpc/gp_residual_model.h"
+#include "control/gp_mpc/plan_uncertainty.h"
+#include "control/gp_mpc/residual_training.h"
+#include "control/models/prediction_model_registry.h"
 #include "control/mpc/mpc_controller.h"
+#include "control/mpc/mpc_nlp_impl.h"
 #include "engine/world/world.h"
 #include "engine/world/world_path.h"
 
@@ -52,13 +55,32 @@ double MedianPredictMicroseconds(const GpModel& gp) {
   return Median(std::move(micros));
 }
 
+// Cautious constraints: every obstacle grown by `sigmas` standard deviations of the predicted
+// position, the GP variance propagated along the stored plan.
+std::vector<double> ObstacleGrowthAlongPlan(const MpcNlpBase& nlp, int steps_since_solution,
+                                            int horizon, const GpModel& gp,
+                                            const ResidualLayout& layout,
+                                            const std::vector<int>& position, double sigmas) {
+  std::vector<PlanStage> stages(horizon);
+  for (int k = 0; k < horizon; ++k) {
+    PlanStage& stage = stages[k];
+    stage.x = nlp.SolutionState(k + steps_since_solution);
+    stage.u = nlp.SolutionInput(k + steps_since_solution);
+    stage.A = nlp.StateJacobian(stage.x, stage.u);
+  }
+  const std::vector<double> std_m = PositionStdAlongPlan(stages, gp, layout, position);
+  std::vector<double> growth(horizon + 1, 0.0);
+  for (int k = 0; k <= horizon; ++k) growth[k] = sigmas * std_m[k];
+  return growth;
+}
+
 class GpMpcController final : public Controller {
  public:
   GpMpcController(const World& world, ResidualGp residual)
       : world_(world),
         residual_(std::move(residual)),
         slot_(std::make_shared<ResidualGpSlot>(ResidualGpSlot{residual_.model})),
-        mpc_(MakeMpcController(world, slot_)),
+        mpc_(MakeResidualMpcController(world, slot_)),
         fallback_steps_(world.spec.controller.gp.fallback_steps),
         online_(world.spec.controller.gp.online),
         predict_us_(MedianPredictMicroseconds(*residual_.model)) {
@@ -219,15 +241,14 @@ class GpMpcController final : public Controller {
 
 }  // namespace
 
-void CheckResidualLayout(const GpModel& gp, const std::string& mpc_model,
-                         const std::string& source) {
+void CheckResidualLayout(const GpModel& gp, PredictionModel mpc_model, const std::string& source) {
   const ResidualLayout layout = ResidualLayoutFor(mpc_model);
   const GpModelData& data = gp.data();
   if (data.input_names != layout.input_names || data.output_names != layout.output_names) {
     throw std::runtime_error(source + ": the GP maps (" + Joined(data.input_names) + ") -> (" +
                              Joined(data.output_names) + "), but controller.mpc.model " +
-                             mpc_model + " needs (" + Joined(layout.input_names) + ") -> (" +
-                             Joined(layout.output_names) +
+                             std::string(InfoOf(mpc_model).name) + " needs (" +
+                             Joined(layout.input_names) + ") -> (" + Joined(layout.output_names) +
                              "); train it for this world with `auvsim train-gp`");
   }
 }
@@ -254,6 +275,30 @@ ResidualGp ObtainResidualGp(const World& world) {
   out.model = std::make_shared<const GpModel>(TrainResidualModel(world, controller.gp));
   out.fit_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return out;
+}
+
+std::unique_ptr<Controller> MakeResidualMpcController(
+    const World& world, std::shared_ptr<const ResidualGpSlot> residual) {
+  const WorldSpec& spec = world.spec;
+  const ResidualLayout layout = ResidualLayoutFor(spec.controller.mpc.model);
+  MpcExtension extension;
+  extension.make_nlp = [&spec, residual, layout](const MpcConfig& config) {
+    return WithNominalModel(spec, [&](const auto& nominal) -> MpcNlpBase* {
+      using Model = GpResidualModel<std::decay_t<decltype(nominal)>>;
+      return new MpcNlp<Model>(Model(nominal, residual, layout.gp_inputs, layout.velocity_indices),
+                               config);
+    });
+  };
+  const double sigmas = spec.controller.gp.tightening_sigmas;
+  if (sigmas > 0.0) {
+    const int horizon = spec.controller.mpc.horizon;
+    const std::vector<int> position = InfoOf(spec.controller.mpc.model).PositionIndices();
+    extension.obstacle_growth = [=](const MpcNlpBase& nlp, int steps_since_solution) {
+      return ObstacleGrowthAlongPlan(nlp, steps_since_solution, horizon, *residual->model, layout,
+                                     position, sigmas);
+    };
+  }
+  return MakeMpcController(world, std::move(extension));
 }
 
 std::unique_ptr<Controller> MakeGpMpcController(const World& world) {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "control/gp/gp_residual_model.h"
-#include "control/gp/residual_training.h"
 #include "control/gp/seeded_uniform.h"
+#include "control/gp_mpc/gp_residual_model.h"
+#include "control/gp_mpc/residual_training.h"
 #include "control/models/horizontal_model.h"
 #include "control/models/model_3d.h"
 #include "control/models/tracking_model.h"
@@ -184,7 +184,7 @@ TEST(MpcDerivativesTest, Model3dMatchesFiniteDifferences) {
 
 // A smooth synthetic residual GP for `mpc_model`'s layout, on inputs in [-1.3, 1.3] (where
 // RandomPoint puts the variables), with ~1e-4 noise so the fitted noise level is realistic.
-std::shared_ptr<const GpModel> SyntheticResidual(const std::string& mpc_model) {
+std::shared_ptr<const GpModel> SyntheticResidual(PredictionModel mpc_model) {
   const ResidualLayout layout = ResidualLayoutFor(mpc_model);
   const int d = static_cast<int>(layout.input_names.size());
   const int m = static_cast<int>(layout.output_names.size());
@@ -205,18 +205,20 @@ std::shared_ptr<const GpModel> SyntheticResidual(const std::string& mpc_model) {
 }
 
 template <class Nominal>
-GpResidualModel<Nominal> WithResidual(const Nominal& nominal, const std::string& mpc_model) {
+GpResidualModel<Nominal> WithResidual(const Nominal& nominal, PredictionModel mpc_model) {
   const ResidualLayout layout = ResidualLayoutFor(mpc_model);
   return GpResidualModel<Nominal>(nominal, SyntheticResidual(mpc_model), layout.gp_inputs,
                                   layout.velocity_indices);
 }
 
 TEST(MpcDerivativesTest, GpTrackingModelMatchesFiniteDifferences) {
-  CheckDerivatives(WithResidual(TrackingModel(0.1), "tracking_6dof"), false);
+  CheckDerivatives(WithResidual(TrackingModel(0.1), PredictionModel::kTracking6Dof), false);
 }
 
 TEST(MpcDerivativesTest, GpHorizontalModelMatchesFiniteDifferences) {
-  CheckDerivatives(WithResidual(HorizontalModel(Remus100Coefficients{}, 0.1), "horizontal"), true);
+  CheckDerivatives(
+      WithResidual(HorizontalModel(Remus100Coefficients{}, 0.1), PredictionModel::kHorizontal),
+      true);
 }
 
 }  // namespace

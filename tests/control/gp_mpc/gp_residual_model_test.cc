@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "control/gp/gp_residual_model.h"
-#include "control/gp/residual_training.h"
 #include "control/gp/seeded_uniform.h"
+#include "control/gp_mpc/gp_residual_model.h"
+#include "control/gp_mpc/residual_training.h"
 #include "control/models/horizontal_model.h"
 #include "control/models/jet.h"
 #include "control/models/model_coefficients.h"
@@ -39,14 +39,14 @@ std::shared_ptr<const GpModel> SyntheticResidual() {
   GpTrainingOptions options;
   options.inducing_points = 40;
   options.fit.restarts = 1;
-  const ResidualLayout layout = ResidualLayoutFor("horizontal");
+  const ResidualLayout layout = ResidualLayoutFor(PredictionModel::kHorizontal);
   return std::make_shared<GpModel>(
       TrainGpModel(z, d, layout.input_names, layout.output_names, options));
 }
 
 TEST(GpResidualModelTest, AddsGpMeanAndExactDerivatives) {
   const HorizontalModel nominal(DensityScaled(Remus100Coefficients{}, 1030.0), 0.1);
-  const ResidualLayout layout = ResidualLayoutFor("horizontal");
+  const ResidualLayout layout = ResidualLayoutFor(PredictionModel::kHorizontal);
   const std::shared_ptr<const GpModel> gp = SyntheticResidual();
   const GpResidualModel<HorizontalModel> model(nominal, gp, layout.gp_inputs,
                                                layout.velocity_indices);
@@ -112,7 +112,6 @@ TEST(GpResidualModelTest, RejectsMismatchedLayouts) {
   EXPECT_THROW(Model(nominal, gp, {0, 1, 3, 6, 7}, {0, 1, 2}), std::runtime_error);
   EXPECT_THROW(Model(nominal, std::shared_ptr<const GpModel>(), {0, 1, 2, 6, 7}, {0, 1, 2}),
                std::runtime_error);
-  EXPECT_THROW(ResidualLayoutFor("no_such_model"), std::runtime_error);
 }
 
 // The tracking model's inputs u' enter its step linearly, so the GP-MPC adds them to the
@@ -125,7 +124,7 @@ TEST(GpResidualModelTest, TrackingResidualReadsTheAccelerationInputs) {
   EXPECT_EQ(GpResidualModel<HorizontalModel>::kActive, HorizontalModel::kActive);
 
   // A residual on surge that depends on the surge acceleration input: d_u = 0.02 udot^2.
-  const ResidualLayout layout = ResidualLayoutFor("tracking_6dof");
+  const ResidualLayout layout = ResidualLayoutFor(PredictionModel::kTracking6Dof);
   std::mt19937 generator(5);
   Eigen::MatrixXd z(120, 12), d(120, 6);
   for (int i = 0; i < 120; ++i) {

@@ -1,11 +1,11 @@
-#include "control/gp/plan_uncertainty.h"
+#include "control/gp_mpc/plan_uncertainty.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
 
-#include "control/gp/residual_training.h"
+#include "control/gp_mpc/residual_training.h"
 
 namespace auvsim {
 

@@ -1,4 +1,4 @@
-// Cautious constraints (control/gp/plan_uncertainty.h): the linearized covariance propagation
+// Cautious constraints (control/gp_mpc/plan_uncertainty.h): the linearized covariance propagation
 // along a plan, against the closed form for a double integrator driven by GP noise.
 
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "control/gp/gp_model.h"
-#include "control/gp/plan_uncertainty.h"
-#include "control/gp/residual_training.h"
+#include "control/gp_mpc/plan_uncertainty.h"
+#include "control/gp_mpc/residual_training.h"
 
 namespace auvsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "control/gp/residual_training.h"
+#include "control/gp_mpc/residual_training.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +9,8 @@
 
 #include "control/depth_autopilot.h"
 #include "control/gp/seeded_uniform.h"
-#include "control/models/horizontal_model.h"
-#include "control/models/model_3d.h"
-#include "control/models/model_coefficients.h"
-#include "control/models/model_state.h"
-#include "control/models/tracking_inversion.h"
-#include "control/models/tracking_model.h"
+#include "control/models/prediction_model_registry.h"
+#include "engine/common/assert.h"
 #include "engine/sim/simulation.h"
 #include "engine/world/world.h"
 
@@ -125,67 +121,33 @@ Exciter TrackingExciter(const World& world) {
 }
 
 Exciter MakeExciter(const World& world) {
-  const std::string& model = world.spec.controller.mpc.model;
-  if (model == "tracking_6dof") return TrackingExciter(world);
-  return UnderactuatedExciter(world, model == "3d" ? 3 : 2);
+  const PredictionModelInfo& model = InfoOf(world.spec.controller.mpc.model);
+  if (model.input_kind == ModelInputKind::kBodyAccelerations) return TrackingExciter(world);
+  return UnderactuatedExciter(world, model.inputs());
 }
 
 }  // namespace
 
-ResidualLayout ResidualLayoutFor(const std::string& mpc_model) {
+ResidualLayout ResidualLayoutFor(PredictionModel mpc_model) {
+  const PredictionModelInfo& model = InfoOf(mpc_model);
+  const std::vector<std::string_view> states = model.StateNames();
   ResidualLayout layout;
-  std::vector<std::string> velocities, inputs;
-  int nx = 0;
-  if (mpc_model == "horizontal") {  // x = [u v r x y psi], u = [T delta_r]
-    nx = HorizontalModel::kNx;
-    layout.velocity_indices = {0, 1, 2};
-    velocities = {"u", "v", "r"};
-    inputs = {"thrust", "rudder"};
-  } else if (mpc_model == "3d") {  // x = [u v w q r x y z theta psi], u = [T delta_r delta_s]
-    nx = Model3d::kNx;
-    layout.velocity_indices = {0, 1, 2, 3, 4};
-    velocities = {"u", "v", "w", "q", "r"};
-    inputs = {"thrust", "rudder", "stern"};
-  } else if (mpc_model == "tracking_6dof") {  // x = [nu eta], u = body accelerations u'
-    nx = TrackingModel::kNx;
-    layout.velocity_indices = {0, 1, 2, 3, 4, 5};
-    velocities = {"u", "v", "w", "p", "q", "r"};
-    inputs = {"udot", "vdot", "wdot", "pdot", "qdot", "rdot"};
-  } else {
-    throw std::runtime_error("GP residual learning: unknown controller.mpc.model '" + mpc_model +
-                             "'");
-  }
+  layout.velocity_indices = model.residual_velocities;
   layout.gp_inputs = layout.velocity_indices;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    layout.gp_inputs.push_back(nx + static_cast<int>(i));
-  }
-  layout.input_names = velocities;
-  layout.input_names.insert(layout.input_names.end(), inputs.begin(), inputs.end());
-  for (const std::string& v : velocities) layout.output_names.push_back("d" + v);
+  for (int i = 0; i < model.inputs(); ++i) layout.gp_inputs.push_back(model.states() + i);
+  for (int v : layout.velocity_indices) layout.input_names.emplace_back(states[v]);
+  for (std::string_view input : model.input_names) layout.input_names.emplace_back(input);
+  for (int v : layout.velocity_indices) layout.output_names.push_back("d" + std::string(states[v]));
   return layout;
 }
 
 ResidualSampler::ResidualSampler(const World& world)
     : layout_(ResidualLayoutFor(world.spec.controller.mpc.model)) {
-  const WorldSpec& spec = world.spec;
-  const std::string& model = spec.controller.mpc.model;
-  const bool fully = model == "tracking_6dof";
-  if (fully != (spec.vehicle.actuation.kind == "fully_actuated")) {
-    throw std::runtime_error("GP residual: controller.mpc.model " + model +
-                             " does not match vehicle.actuation.kind " +
-                             spec.vehicle.actuation.kind);
-  }
-  const Remus100Coefficients coeffs =
-      DensityScaled(NominalCoefficients(spec), spec.environment.water_density);
-  const double period = spec.controller.period;
+  const PredictionModel model = world.spec.controller.mpc.model;
+  AUVSIM_ASSERT(world.spec.vehicle.actuation.kind == InfoOf(model).actuation,
+                "the loader matched controller.mpc.model to vehicle.actuation.kind");
   state_ = [model](const VehicleState& s) { return ModelStateOf(model, s); };
-  if (model == "horizontal") {
-    step_ = StepOf(HorizontalModel(coeffs, period));
-  } else if (model == "3d") {
-    step_ = StepOf(Model3d(coeffs, period));
-  } else {
-    step_ = StepOf(TrackingModel(period));
-  }
+  step_ = WithNominalModel(world.spec, [](const auto& nominal) { return StepOf(nominal); });
 }
 
 void ResidualSampler::Sample(const VehicleState& from, const Eigen::VectorXd& model_input,
@@ -215,7 +177,7 @@ ResidualDataSet CollectResidualData(const World& world, const GpSpec& gp,
   const WorldSpec& spec = world.spec;
   const double period = spec.controller.period;
   const int steps = static_cast<int>(gp.excitation_duration / period);
-  if (steps < 2) throw std::runtime_error("gp.excitation_duration is shorter than two periods");
+  AUVSIM_ASSERT(steps >= 2, "the loader checked that gp.excitation_duration spans two periods");
 
   SimulationOptions options;
   options.duration = steps * period;

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/gp/residual_training.h"
+#include "control/gp_mpc/residual_training.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
 

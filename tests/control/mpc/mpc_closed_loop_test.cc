@@ -225,11 +225,5 @@ TEST(MpcClosedLoopTest, FailedSolvesAreCountedLoggedAndNeverCrash) {
     EXPECT_NE(line.find("mpc solve"), std::string::npos) << line;
 }
 
-TEST(MpcClosedLoopTest, RejectsAModelThatDoesNotMatchTheActuation) {
-  std::string yaml = kHorizontal;
-  yaml.replace(yaml.find("model: horizontal"), 17, "model: tracking_6dof");
-  EXPECT_THROW(RunLoop(yaml), std::exception);
-}
-
 }  // namespace
 }  // namespace auvsim

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <string>
 
-#include "engine/sim/controller.h"
 #include "control/mpc/mpc_controller.h"
 #include "control/obstacles/inflation.h"
 #include "control/obstacles/mesh_constraints.h"
 #include "engine/collision/hull_clearance.h"
 #include "engine/geometry/pose.h"
+#include "engine/sim/controller.h"
 #include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"

@@ -34,8 +34,9 @@ struct ResidualLayout {
   std::vector<int> gp_inputs;         // index into [x; u] (u at nx + i) of each GP input
   std::vector<std::string> input_names, output_names;
 };
-// Throws std::runtime_error for an unknown model.
-ResidualLayout ResidualLayoutFor(const std::string& mpc_model);
+// From the prediction-model table: GP outputs are the model's residual velocities, GP inputs
+// those velocities and every model input.
+ResidualLayout ResidualLayoutFor(PredictionModel mpc_model);
 
 // One observed transition as a residual sample, exactly as training data are made: GP input
 // z = (model-state velocities, model input) and d = observed next velocities minus the nominal
@@ -45,8 +46,8 @@ class ResidualSampler {
   using StateOf = std::function<Eigen::VectorXd(const VehicleState&)>;
   using NominalStep =
       std::function<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
-  // For the world's controller.mpc.model with the controller's coefficients. Throws
-  // std::runtime_error for an unknown model or one that does not fit the actuation.
+  // For the world's controller.mpc.model with the controller's coefficients (the loader
+  // checked that the model fits the actuation).
   explicit ResidualSampler(const World& world);
   const ResidualLayout& layout() const { return layout_; }
   void Sample(const VehicleState& from, const Eigen::VectorXd& model_input, const VehicleState& to,
@@ -71,7 +72,8 @@ struct ResidualExcitationOptions {
 };
 
 // Runs the plant for gp.excitation_duration seconds and keeps at most gp.training_points
-// evenly spaced samples. Throws std::runtime_error for an unsupported model or actuation.
+// evenly spaced samples (the loader checked that the duration spans at least two periods).
+// Throws std::runtime_error when the excitation faults the plant.
 ResidualDataSet CollectResidualData(const World& world, const GpSpec& gp,
                                     const ResidualExcitationOptions& excitation = {});
 
