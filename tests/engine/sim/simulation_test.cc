@@ -195,7 +195,7 @@ TEST(SimulationTest, TrajectoryColumnsComeFromTheRunSchema) {
 
 // The vehicle cruises straight into a cylinder 6 m ahead: collided() turns true while the run
 // goes on (callers such as the Python environments end episodes on it), before Finish().
-TEST(Simulation, CollidedIsLiveBeforeFinish) {
+TEST(SimulationTest, CollidedIsLiveBeforeFinish) {
   const World world = CompileWorld(
       LoadWorldString("vehicle: {initial: {z: 5, u: 1.5}}\n"
                       "mission: {duration: 20}\n"
