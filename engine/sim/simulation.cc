@@ -30,6 +30,9 @@ std::string Describe(const VehicleState& s) {
   return out.str();
 }
 
+// trajectory.csv: t, the state, then the inputs.
+constexpr int kFirstInputColumn = 1 + static_cast<int>(run_schema::kStateColumns.size());
+
 std::vector<std::string> TrajectoryColumnsOf(const World& world) {
   std::vector<std::string> columns;
   for (std::string_view c :
@@ -78,8 +81,6 @@ void Simulation::Reset(SimulationSeeds seeds) {
   const WorldSpec& spec = world_.spec;
   loop_ = std::make_unique<Loop>(world_, seeds);
   trajectory_ = TrajectoryTable(TrajectoryColumnsOf(world_));
-  plan_csv_.clear();
-  constraints_csv_.clear();
   obstacles_csv_.clear();
   plan_csv_ = CsvHeader(run_schema::kPlanColumns);
   constraints_csv_ = CsvHeader(run_schema::kConstraintColumns);
@@ -248,8 +249,8 @@ void Simulation::Interrupt() {
 // A trajectory row at `t` (the state now); its inputs are the ones the next substep applies.
 void Simulation::Record(double t) {
   const Loop& loop = *loop_;
-  std::vector<double> row;
-  row.reserve(trajectory_.columns().size());
+  std::vector<double>& row = row_;
+  row.clear();
   row.push_back(t);
   for (int k = 0; k < 3; ++k) row.push_back(state_.position[k]);
   for (int k = 0; k < 3; ++k) row.push_back(state_.euler[k]);
@@ -278,7 +279,7 @@ void Simulation::FillPendingInputs() {
   if (!pending_inputs_row_) return;
   const Eigen::VectorXd actuators = loop_->plant.Actuators();
   for (int k = 0; k < actuators.size(); ++k) {
-    trajectory_.Set(*pending_inputs_row_, 1 + 12 + k, actuators[k]);
+    trajectory_.Set(*pending_inputs_row_, kFirstInputColumn + k, actuators[k]);
   }
   pending_inputs_row_.reset();
 }

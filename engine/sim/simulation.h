@@ -136,6 +136,7 @@ class Simulation {
   TrajectoryTable trajectory_;
   std::string plan_csv_, constraints_csv_, obstacles_csv_;
   std::optional<size_t> pending_inputs_row_;  // row whose inputs the next substep decides
+  std::vector<double> row_;                   // Record's buffer, reused row after row
   RunMetrics metrics_;
   std::string log_;
   bool done_ = false;

@@ -213,8 +213,7 @@ TEST(GpMpcControllerTest, LoadsAModelFileAndRejectsUnusableOnes) {
 
 // The world's closed loop for `steps` control periods (or until it is over), measured without
 // noise as these tests have always stepped it: the controller and its in-run training keep the
-// world's noise, the solves see the plant's state. (With noisy measurements a first tracking
-// solve can run into Ipopt's 0.5 s CPU limit under the sanitizers.)
+// world's noise, the solves see the plant's state.
 std::map<std::string, std::map<std::string, double>> RunClosedLoop(
     const World& world, int steps, std::vector<ControlResult>* results = nullptr) {
   World measured_exactly = world;
