@@ -133,9 +133,14 @@ TEST(GpMpcPredictionTest, GpResidualPredictsAFouledPlantBetterThanTheNominalMode
 }
 
 // Small GP sizes keep the in-run training short; the behaviour checked does not depend on them.
+// A small GP, and the per-solve CPU budget lifted: these tests check what the controller
+// computes, not the 0.5 s budget, which solves after a posterior rebuild can exceed in the
+// sanitizer build on a loaded machine (CI counted two such failures); worlds and benchmarks
+// measure the budget.
 const std::vector<std::string> kSmallGp = {
     "controller.gp.training_points=150", "controller.gp.inducing_points=30",
-    "controller.gp.restarts=1", "controller.gp.excitation_duration=40"};
+    "controller.gp.restarts=1", "controller.gp.excitation_duration=40",
+    "controller.mpc.ipopt.max_cpu_time=5"};
 
 ControlRequest InitialRequest(const World& world) {
   Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
@@ -263,12 +268,9 @@ TEST(GpMpcControllerTest, TighteningGrowsObstaclesAlongTheHorizon) {
 
 // gp_mpc for the tracking model: the residual GP maps the six velocities and six acceleration
 // inputs to six velocity residuals, and the controller solves with it.
-// Trains and solves; not a test of the 0.5 s per-solve budget, which a cold first 12-state solve
-// cannot meet in the sanitizer build (30 iterations took 0.66 s CPU there), so it is lifted.
+// Trains and solves (a cold first 12-state solve took 0.66 s CPU in the sanitizer build).
 TEST(GpMpcControllerTest, TrackingModelTrainsAndSolves) {
-  std::vector<std::string> overrides = kSmallGp;
-  overrides.push_back("controller.mpc.ipopt.max_cpu_time=5");
-  const World world = LoadWorld("worlds/gp/track_spiral_fouled_gp_mpc.yaml", overrides);
+  const World world = LoadWorld("worlds/gp/track_spiral_fouled_gp_mpc.yaml", kSmallGp);
   std::vector<ControlResult> results;
   auto metrics = RunClosedLoop(world, 3, &results);
   EXPECT_EQ(metrics["mpc"]["failures"], 0);
