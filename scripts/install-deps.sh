@@ -9,6 +9,7 @@ packages=(
   libplplot-dev plplot-driver-cairo ffmpeg
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
+  slurm-wlm munge chromium libompl-dev libegl-dev libgbm-dev
 )
 
 missing=()
