@@ -33,6 +33,7 @@ HeldOutErrors TrainAndEvaluate(const World& world) {
   gp.excitation_duration = 90.0;
   gp.training_points = 400;
   gp.inducing_points = 60;
+  gp.restarts = 1;  // the fit of three restarts gave the same errors to 3 digits at 3.5x the CPU
   const GpModel model = TrainResidualModel(world, gp);
   ResidualExcitationOptions other;
   other.seed = 2;  // a different excitation and noise realisation
