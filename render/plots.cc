@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <variant>
 
+#include "render/plot_geometry.h"
+
 namespace auvsim {
 namespace {
 
@@ -30,6 +32,8 @@ enum Palette : int {
   kCyan,
   kGrey,
   kBrown,
+  kObstacleFill,  // an obstacle's cut at the path's depth
+  kSand,          // the seabed
   kPaletteSize
 };
 constexpr int kRunColors[] = {kBlue, kRed, kGreen, kOrange, kMagenta, kCyan, kBrown, kGrey};
@@ -79,9 +83,10 @@ std::vector<fs::path> Figure(const fs::path& stem, const std::function<void()>& 
     plsdev(device);
     plsfnam(file.c_str());
     plspage(0, 0, kFigureWidth, kFigureHeight, 0, 0);
-    const int palette[kPaletteSize][3] = {
-        {255, 255, 255}, {20, 20, 20},   {214, 39, 40},  {31, 119, 180},  {44, 160, 44},
-        {255, 127, 14},  {200, 60, 180}, {23, 190, 207}, {127, 127, 127}, {140, 86, 75}};
+    const int palette[kPaletteSize][3] = {{255, 255, 255}, {20, 20, 20},    {214, 39, 40},
+                                          {31, 119, 180},  {44, 160, 44},   {255, 127, 14},
+                                          {200, 60, 180},  {23, 190, 207},  {127, 127, 127},
+                                          {140, 86, 75},   {244, 182, 170}, {222, 205, 160}};
     plscmap0n(kPaletteSize);
     for (int i = 0; i < kPaletteSize; ++i) {
       plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
@@ -159,35 +164,15 @@ std::vector<double> Ellipse(double cx, double cy, double a, double b, bool want_
   return out;
 }
 
-// The x-y footprint of an obstacle at a centre: an ellipse, or the mesh's bounding rectangle.
-struct Footprint {
-  std::vector<double> x, y;
-};
-
-Footprint FootprintOf(const ObstacleSpec& obstacle, const Vec3& center) {
-  if (const auto* e = std::get_if<EllipsoidSpec>(&obstacle)) {
-    return {Ellipse(center.x(), center.y(), e->radii.x(), e->radii.y(), true),
-            Ellipse(center.x(), center.y(), e->radii.x(), e->radii.y(), false)};
-  }
-  if (const auto* c = std::get_if<CylinderSpec>(&obstacle)) {
-    return {Ellipse(center.x(), center.y(), c->radii.x(), c->radii.y(), true),
-            Ellipse(center.x(), center.y(), c->radii.x(), c->radii.y(), false)};
-  }
-  // Meshes: a 1 m marker square (the mesh itself is not loaded for plotting).
-  return {
-      {center.x() - 0.5, center.x() + 0.5, center.x() + 0.5, center.x() - 0.5, center.x() - 0.5},
-      {center.y() - 0.5, center.y() - 0.5, center.y() + 0.5, center.y() + 0.5, center.y() - 0.5}};
-}
-
-Vec3 SpecCenter(const ObstacleSpec& obstacle) {
-  if (const auto* e = std::get_if<EllipsoidSpec>(&obstacle)) return e->position;
-  if (const auto* c = std::get_if<CylinderSpec>(&obstacle)) return c->position;
-  return std::get<MeshSpec>(obstacle).position;
-}
-
 std::vector<double> Component(const std::vector<Vec3>& points, int k, double sign = 1.0) {
   std::vector<double> out;
   for (const Vec3& p : points) out.push_back(sign * p[k]);
+  return out;
+}
+
+std::vector<double> Component2(const Polyline2& points, int k) {
+  std::vector<double> out;
+  for (const Vec2& p : points) out.push_back(p[k]);
   return out;
 }
 
@@ -197,27 +182,110 @@ std::vector<Vec3> Positions(const TrajectoryRecord& trajectory) {
   return out;
 }
 
-// Obstacles (start position solid, end position and centre track dashed when they moved) and
-// the goal, added to an x-y plot. Extends `x` and `y` with what it draws when `measure`.
-void DrawTopViewExtras(const RunRecord& record, const WorldSpec& spec, Range* x, Range* y,
-                       bool measure) {
-  for (size_t i = 0; i < spec.obstacles.size(); ++i) {
-    const Vec3 start = SpecCenter(spec.obstacles[i]);
-    std::vector<Vec3> centers = {start};
-    if (const auto it = record.obstacle_tracks.find(static_cast<int>(i));
-        it != record.obstacle_tracks.end() && !it->second.positions.empty()) {
-      centers = it->second.positions;
+// Where the path passes an obstacle: the row whose x-y position is nearest the obstacle's
+// centre at that row's time, the obstacle placed there, and the vehicle's depth.
+struct ClosestPass {
+  int row = 0;
+  PlacedObstacle obstacle;
+  double depth = 0.0;
+};
+
+ClosestPass FindClosestPass(const World& world, const RunRecord& record, int index) {
+  const TrajectoryRecord& trajectory = record.trajectory;
+  ClosestPass best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < trajectory.rows(); ++i) {
+    const PlacedObstacle placed = PlaceObstacle(world, record, index, trajectory.t[i]);
+    const double d =
+        (trajectory.states[i].position.head<2>() - placed.position.head<2>()).squaredNorm();
+    if (d < best_distance) {
+      best_distance = d;
+      best = {i, placed, trajectory.states[i].position.z()};
     }
-    const Footprint first = FootprintOf(spec.obstacles[i], centers.front());
-    const Footprint last = FootprintOf(spec.obstacles[i], centers.back());
+  }
+  return best;
+}
+
+// The row of the smallest finite clearance, or -1.
+int MinClearanceRow(const TrajectoryRecord& trajectory) {
+  int row = -1;
+  for (int i = 0; i < trajectory.rows(); ++i) {
+    if (std::isfinite(trajectory.clearance[i]) &&
+        (row < 0 || trajectory.clearance[i] < trajectory.clearance[row])) {
+      row = i;
+    }
+  }
+  return row;
+}
+
+std::string Meters(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2f m", value);
+  return text;
+}
+
+void Marker(double x, double y, int color, int symbol, double size = 1.6) {
+  PLFLT px = x, py = y;
+  plcol0(color);
+  plschr(0, size);
+  plpoin(1, &px, &py, symbol);
+  plschr(0, 1.0);
+}
+
+void Label(double x, double y, const std::string& text, int color, double justification = 0.0) {
+  plcol0(color);
+  plschr(0, 0.8);
+  plptex(x, y, 1.0, 0.0, justification, text.c_str());
+  plschr(0, 1.0);
+}
+
+void Fill(const Polyline2& polygon, int color) {
+  if (polygon.size() < 3) return;
+  std::vector<double> x = Component2(polygon, 0), y = Component2(polygon, 1);
+  plcol0(color);
+  plfill(static_cast<PLINT>(x.size()), x.data(), y.data());
+}
+
+// Obstacles and the goal on an x-y plot. Each obstacle's footprint outline (the shadow of its
+// whole body, dashed) is drawn where it stood at the first run's closest pass; its cut at the
+// depth the path had there is filled, so the reader sees what the path actually went around;
+// when the path passed over or under it, the gap is written instead. A moving obstacle also
+// shows its centre track (dotted). Extends `x` and `y` with what it draws when `measure`.
+void DrawTopViewExtras(const RunRecord& record, const World& world, Range* x, Range* y,
+                       bool measure) {
+  const WorldSpec& spec = world.spec;
+  for (size_t i = 0; i < spec.obstacles.size(); ++i) {
+    const int id = static_cast<int>(i);
+    const ClosestPass pass = FindClosestPass(world, record, id);
+    const Polyline2 outline = FootprintOutline(pass.obstacle);
     if (measure) {
-      x->Add(first.x), y->Add(first.y), x->Add(last.x), y->Add(last.y);
+      x->Add(Component2(outline, 0)), y->Add(Component2(outline, 1));
+      if (const auto it = record.obstacle_tracks.find(id); it != record.obstacle_tracks.end()) {
+        x->Add(Component(it->second.positions, 0)), y->Add(Component(it->second.positions, 1));
+      }
       continue;
     }
-    Line(first.x, first.y, kInk, 1, 2.0);
-    if ((centers.back() - centers.front()).norm() > 1e-6) {
-      Line(last.x, last.y, kGrey, 2, 1.5);
-      Line(Component(centers, 0), Component(centers, 1), kGrey, 3, 1.0);
+    const std::vector<Polyline2> cut = CrossSection(pass.obstacle, pass.depth);
+    const bool closed_cut = !std::holds_alternative<MeshSpec>(spec.obstacles[i]);
+    for (const Polyline2& piece : cut) {
+      if (closed_cut) Fill(piece, kObstacleFill);
+      Line(Component2(piece, 0), Component2(piece, 1), kRed, 1, closed_cut ? 1.5 : 2.0);
+    }
+    Line(Component2(outline, 0), Component2(outline, 1), kGrey, 2, 1.5);
+    if (cut.empty()) {
+      const auto [top, bottom] = DepthRange(pass.obstacle);
+      const std::string gap = pass.depth < top ? "path " + Meters(top - pass.depth) + " above"
+                                               : "path " + Meters(pass.depth - bottom) + " below";
+      // Above the outline, clear of the path that runs across it.
+      Range outline_y;
+      outline_y.Add(Component2(outline, 1));
+      Label(pass.obstacle.position.x(), outline_y.hi + 0.03 * (outline_y.hi - outline_y.lo), gap,
+            kGrey, 0.5);
+    }
+    if (const auto it = record.obstacle_tracks.find(id);
+        it != record.obstacle_tracks.end() && it->second.positions.size() >= 2 &&
+        (it->second.positions.back() - it->second.positions.front()).norm() > 1e-6) {
+      Line(Component(it->second.positions, 0), Component(it->second.positions, 1), kGrey, 3, 1.0);
     }
   }
   if (spec.mission.goal) {
@@ -230,9 +298,7 @@ void DrawTopViewExtras(const RunRecord& record, const WorldSpec& spec, Range* x,
       x->Add(gx), y->Add(gy);
     } else {
       Line(gx, gy, kGreen, 1, 2.0);
-      PLFLT px = goal.position.x(), py = goal.position.y();
-      plcol0(kGreen);
-      plpoin(1, &px, &py, 5);
+      Marker(goal.position.x(), goal.position.y(), kGreen, 5);
     }
   }
 }
@@ -348,10 +414,10 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
       x.Add(Component(run.record->trajectory.reference, 0));
       y.Add(Component(run.record->trajectory.reference, 1));
     }
-    DrawTopViewExtras(*run.record, *run.spec, &x, &y, true);
+    DrawTopViewExtras(*run.record, *run.world, &x, &y, true);
   }
   Axes(x.Padded(), y.Padded(), true, "x (m)", "y (m)", title);
-  DrawTopViewExtras(*runs.front().record, *runs.front().spec, nullptr, nullptr, false);
+  DrawTopViewExtras(*runs.front().record, *runs.front().world, nullptr, nullptr, false);
   std::vector<std::string> labels;
   std::vector<int> colors, styles;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -362,64 +428,261 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
     }
     const std::vector<Vec3> path = Positions(trajectory);
     Line(Component(path, 0), Component(path, 1), color);
-    PLFLT sx = path.front().x(), sy = path.front().y();
-    plcol0(color);
-    plpoin(1, &sx, &sy, 4);
+    Marker(path.front().x(), path.front().y(), color, 4);
     labels.push_back(runs[i].label);
     colors.push_back(color);
     styles.push_back(1);
   }
-  if (runs.front().record->trajectory.has_reference()) {
+  const TrajectoryRecord& first = runs.front().record->trajectory;
+  if (first.has_reference()) {
     labels.push_back("reference");
     colors.push_back(kInk);
     styles.push_back(2);
+  }
+  if (!runs.front().world->spec.obstacles.empty()) {
+    labels.insert(labels.end(), {"obstacle cut at the path's depth", "obstacle outline"});
+    colors.insert(colors.end(), {kRed, kGrey});
+    styles.insert(styles.end(), {1, 2});
+  }
+  if (runs.size() == 1) {
+    if (const int row = MinClearanceRow(first); row >= 0) {
+      const Vec3& p = first.states[row].position;
+      Marker(p.x(), p.y(), kMagenta, 17, 1.2);
+      Label(p.x(), p.y(), "  min clearance " + Meters(first.clearance[row]), kMagenta);
+    }
+  }
+  Legend(labels, colors, styles);
+}
+
+// Distance travelled along the path at each row (3-D arc length).
+std::vector<double> ArcLength(const std::vector<Vec3>& path) {
+  std::vector<double> s(path.size(), 0.0);
+  for (size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + (path[i] - path[i - 1]).norm();
+  return s;
+}
+
+// A 3-D world: the path or its reference changes depth by more than half a metre.
+bool HasVerticalMotion(const TrajectoryRecord& trajectory) {
+  Range z;
+  for (const VehicleState& state : trajectory.states) z.Add(state.position.z());
+  for (const Vec3& p : trajectory.reference) z.Add(p.z());
+  return z.hi - z.lo > 0.5;
+}
+
+void Line3(const std::vector<Vec3>& points, int color, int style, double width, double z_sign) {
+  if (points.size() < 2) return;
+  const auto x = Component(points, 0), y = Component(points, 1), z = Component(points, 2, z_sign);
+  plcol0(color);
+  pllsty(style);
+  plwidth(width);
+  plline3(static_cast<PLINT>(x.size()), x.data(), y.data(), z.data());
+  pllsty(1);
+  plwidth(1.0);
+}
+
+// The 3-D path: box ranges fitted to the path, the reference, the goal and the obstacles (as
+// placed at the closest pass), all three axes at one scale so distances read true.
+void DrawPath3d(const RunRecord& record, const World& world, const std::string& title) {
+  const TrajectoryRecord& trajectory = record.trajectory;
+  const WorldSpec& spec = world.spec;
+  const std::vector<Vec3> path = Positions(trajectory);
+  std::vector<std::vector<Polyline3>> wireframes;
+  Range x, y, h;  // h = -z, up
+  const auto add = [&](const Vec3& p) { x.Add(p.x()), y.Add(p.y()), h.Add(-p.z()); };
+  for (const Vec3& p : path) add(p);
+  for (const Vec3& p : trajectory.reference) add(p);
+  if (spec.mission.goal) add(spec.mission.goal->position);
+  for (size_t i = 0; i < spec.obstacles.size(); ++i) {
+    wireframes.push_back(Wireframe(FindClosestPass(world, record, static_cast<int>(i)).obstacle));
+    for (const Polyline3& line : wireframes.back()) {
+      for (const Vec3& p : line) add(p);
+    }
+  }
+  const double seabed = spec.environment.seabed_depth;
+  if (std::isfinite(seabed)) h.Add(-seabed);
+  // Equal scale: every axis gets the same metres per unit of box.
+  const Range xr = x.Padded(0.03, 1.0), yr = y.Padded(0.03, 1.0), hr = h.Padded(0.03, 1.0);
+  const double span = std::max({xr.hi - xr.lo, yr.hi - yr.lo, hr.hi - hr.lo});
+  const double scale = 1.6 / span;
+  pladv(0);
+  plvpor(0.0, 1.0, 0.0, 0.92);
+  plwind(-1.25, 1.25, -1.0, 1.6);
+  plcol0(kInk);
+  plw3d(scale * (xr.hi - xr.lo), scale * (yr.hi - yr.lo), scale * (hr.hi - hr.lo), xr.lo, xr.hi,
+        yr.lo, yr.hi, hr.lo, hr.hi, 30.0, 35.0);
+  plbox3("bnstu", "x (m)", 0, 0, "bnstu", "y (m)", 0, 0, "bcdmstv", "-z (m)", 0, 0);
+  plmtex("t", 1.0, 0.5, 0.5, title.c_str());
+  if (std::isfinite(seabed)) {  // the seabed as a grid at its depth
+    const int lines = 10;
+    for (int k = 0; k <= lines; ++k) {
+      const double fx = xr.lo + (xr.hi - xr.lo) * k / lines;
+      const double fy = yr.lo + (yr.hi - yr.lo) * k / lines;
+      Line3({Vec3(fx, yr.lo, seabed), Vec3(fx, yr.hi, seabed)}, kSand, 1, 1.0, -1.0);
+      Line3({Vec3(xr.lo, fy, seabed), Vec3(xr.hi, fy, seabed)}, kSand, 1, 1.0, -1.0);
+    }
+  }
+  for (const auto& wireframe : wireframes) {
+    for (const Polyline3& line : wireframe) Line3(line, kBrown, 1, 1.0, -1.0);
+  }
+  for (const auto& [id, track] : record.obstacle_tracks)
+    Line3(track.positions, kGrey, 3, 1.0, -1.0);
+  if (trajectory.has_reference()) Line3(trajectory.reference, kInk, 2, 1.5, -1.0);
+  Line3(path, kBlue, 1, 2.5, -1.0);
+  const auto point = [](const Vec3& p, int color, int symbol) {
+    PLFLT px = p.x(), py = p.y(), pz = -p.z();
+    plcol0(color);
+    plschr(0, 1.6);
+    plpoin3(1, &px, &py, &pz, symbol);
+    plschr(0, 1.0);
+  };
+  point(path.front(), kBlue, 4);
+  if (spec.mission.goal) point(spec.mission.goal->position, kGreen, 5);
+  Legend({"path (o start)", "goal (x)", "obstacles", "seabed"}, {kBlue, kGreen, kBrown, kSand},
+         {1, 1, 1, 1});
+}
+
+// Depth vs distance along the path, depth growing downwards, with each obstacle's vertical
+// extent on the vertical lines through the path where the path passes over or under it.
+void DrawDepthProfile(const RunRecord& record, const World& world, const std::string& title) {
+  const TrajectoryRecord& trajectory = record.trajectory;
+  const std::vector<Vec3> path = Positions(trajectory);
+  const std::vector<double> s = ArcLength(path);
+  struct Span {
+    std::vector<double> s, top, bottom;
+  };
+  std::vector<Span> spans;  // contiguous stretches under or over an obstacle
+  Range sr, zr;
+  sr.Add(s);
+  zr.Add(Component(path, 2));
+  for (const Vec3& p : trajectory.reference) zr.Add(p.z());
+  for (size_t i = 0; i < world.spec.obstacles.size(); ++i) {
+    Span span;
+    const auto close = [&] {
+      if (!span.s.empty()) spans.push_back(std::move(span));
+      span = {};
+    };
+    for (int row = 0; row < trajectory.rows(); ++row) {
+      const PlacedObstacle placed =
+          PlaceObstacle(world, record, static_cast<int>(i), trajectory.t[row]);
+      const auto extent = VerticalExtent(placed, path[row].head<2>());
+      if (!extent) {
+        close();
+        continue;
+      }
+      span.s.push_back(s[row]);
+      span.top.push_back(extent->first);
+      span.bottom.push_back(extent->second);
+      zr.Add(extent->first), zr.Add(extent->second);
+    }
+    close();
+  }
+  const double seabed = world.spec.environment.seabed_depth;
+  if (std::isfinite(seabed)) zr.Add(seabed);
+  const Range sp = sr.Padded(0.0, 0.5), zp = zr.Padded(0.08, 0.5);
+  pladv(0);
+  plcol0(kInk);
+  plvsta();
+  plwind(sp.lo, sp.hi, zp.hi, zp.lo);  // reversed: depth grows downwards
+  if (std::isfinite(seabed)) {
+    Fill({Vec2(sp.lo, seabed), Vec2(sp.hi, seabed), Vec2(sp.hi, zp.hi), Vec2(sp.lo, zp.hi)}, kSand);
+  }
+  for (const Span& span : spans) {
+    Polyline2 polygon;
+    for (size_t k = 0; k < span.s.size(); ++k) polygon.emplace_back(span.s[k], span.top[k]);
+    for (size_t k = span.s.size(); k-- > 0;) polygon.emplace_back(span.s[k], span.bottom[k]);
+    if (span.s.size() == 1) {  // a single row: a short vertical bar
+      Line({span.s[0], span.s[0]}, {span.top[0], span.bottom[0]}, kRed, 1, 3.0);
+      continue;
+    }
+    Fill(polygon, kObstacleFill);
+    polygon.push_back(polygon.front());
+    Line(Component2(polygon, 0), Component2(polygon, 1), kRed, 1, 1.5);
+  }
+  plcol0(kInk);
+  plbox("bcnstg", 0, 0, "bcnstvg", 0, 0);
+  pllab("distance along the path (m)", "depth z (m)", title.c_str());
+  if (trajectory.has_reference()) {
+    Line(s, Component(trajectory.reference, 2), kInk, 2, 1.5);
+  }
+  Line(s, Component(path, 2), kBlue, 1, 2.5);
+  if (const int row = MinClearanceRow(trajectory); row >= 0) {
+    Marker(s[row], path[row].z(), kMagenta, 17, 1.2);
+    Label(s[row], path[row].z(), "  min clearance " + Meters(trajectory.clearance[row]), kMagenta);
+  }
+  std::vector<std::string> labels = {"path"};
+  std::vector<int> colors = {kBlue}, styles = {1};
+  if (trajectory.has_reference())
+    labels.push_back("reference"), colors.push_back(kInk), styles.push_back(2);
+  labels.push_back("obstacle above/below the path"), colors.push_back(kRed), styles.push_back(1);
+  if (std::isfinite(seabed))
+    labels.push_back("seabed"), colors.push_back(kBrown), styles.push_back(1);
+  Legend(labels, colors, styles);
+}
+
+// Hull clearance vs time: contact at 0, the MPC's safety margin, the world's expected minimum
+// and the minimum reached.
+void DrawClearance(const TrajectoryRecord& trajectory, const WorldSpec& spec,
+                   const std::string& title) {
+  std::vector<double> t, c;
+  for (int i = 0; i < trajectory.rows(); ++i) {
+    if (std::isfinite(trajectory.clearance[i])) {
+      t.push_back(trajectory.t[i]);
+      c.push_back(trajectory.clearance[i]);
+    }
+  }
+  const bool mpc = spec.controller.kind != "open_loop";
+  const double margin = spec.controller.mpc.safety_margin;
+  Range tr, cr;
+  tr.Add(trajectory.t);
+  cr.Add(c);
+  cr.Add(0.0);
+  if (mpc) cr.Add(margin);
+  if (spec.expect.min_clearance_m) cr.Add(*spec.expect.min_clearance_m);
+  const Range tp = tr.Padded(0.0, 0.5), cp = cr.Padded(0.05, 0.25);
+  Axes(tp, cp, false, "t (s)", "clearance (m)", title);
+  std::vector<std::string> labels = {"hull clearance"};
+  std::vector<int> colors = {kBlue}, styles = {1};
+  Line({tp.lo, tp.hi}, {0.0, 0.0}, kRed, 1, 1.5);
+  labels.push_back("contact"), colors.push_back(kRed), styles.push_back(1);
+  if (mpc) {
+    HorizontalLine(tp.lo, tp.hi, margin, kOrange);
+    labels.push_back("MPC safety margin"), colors.push_back(kOrange), styles.push_back(2);
+  }
+  if (spec.expect.min_clearance_m) {
+    HorizontalLine(tp.lo, tp.hi, *spec.expect.min_clearance_m, kGreen);
+    labels.push_back("expected minimum"), colors.push_back(kGreen), styles.push_back(2);
+  }
+  Line(t, c, kBlue);
+  if (const int row = MinClearanceRow(trajectory); row >= 0) {
+    Marker(trajectory.t[row], trajectory.clearance[row], kMagenta, 17, 1.2);
+    Label(trajectory.t[row], trajectory.clearance[row],
+          "  min " + Meters(trajectory.clearance[row]), kMagenta);
   }
   Legend(labels, colors, styles);
 }
 
 }  // namespace
 
-std::vector<fs::path> WriteRunPlots(const RunRecord& record, const WorldSpec& spec,
+std::vector<fs::path> WriteRunPlots(const RunRecord& record, const World& world,
                                     const fs::path& out_dir) {
   fs::create_directories(out_dir);
+  const WorldSpec& spec = world.spec;
   const std::string label = spec.name.empty() ? record.directory.filename().string() : spec.name;
-  const std::vector<PlotRun> runs = {{"path", &record, &spec}};
+  const std::vector<PlotRun> runs = {{"path", &record, &world}};
   const TrajectoryRecord& trajectory = record.trajectory;
   std::vector<fs::path> written;
 
+  Append(&written, Figure(out_dir / "path_3d",
+                          [&] { DrawPath3d(record, world, label + ": 3-D path (equal scale)"); }));
   Append(&written, Figure(out_dir / "top_view", [&] { DrawTopView(runs, label + ": top view"); }));
-
-  Append(&written, Figure(out_dir / "path_3d", [&] {
-    const std::vector<Vec3> path = Positions(trajectory);
-    Range x, y, h;
-    x.Add(Component(path, 0)), y.Add(Component(path, 1)), h.Add(Component(path, 2, -1.0));
-    if (trajectory.has_reference()) {
-      x.Add(Component(trajectory.reference, 0));
-      y.Add(Component(trajectory.reference, 1));
-      h.Add(Component(trajectory.reference, 2, -1.0));
-    }
-    const Range xr = x.Padded(), yr = y.Padded(), hr = h.Padded();
-    pladv(0);
-    plvpor(0.0, 1.0, 0.0, 0.92);
-    plwind(-1.0, 1.0, -0.9, 1.5);
-    plcol0(kInk);
-    plw3d(1.0, 1.0, 1.0, xr.lo, xr.hi, yr.lo, yr.hi, hr.lo, hr.hi, 30.0, 35.0);
-    plbox3("bnstu", "x (m)", 0, 0, "bnstu", "y (m)", 0, 0, "bcdmnstuv", "-z (m)", 0, 0);
-    plmtex("t", 1.0, 0.5, 0.5, (label + ": 3-D path").c_str());
-    if (trajectory.has_reference()) {
-      plcol0(kInk);
-      pllsty(2);
-      const auto rx = Component(trajectory.reference, 0), ry = Component(trajectory.reference, 1),
-                 rz = Component(trajectory.reference, 2, -1.0);
-      plline3(static_cast<PLINT>(rx.size()), rx.data(), ry.data(), rz.data());
-      pllsty(1);
-    }
-    const auto px = Component(path, 0), py = Component(path, 1), pz = Component(path, 2, -1.0);
-    plcol0(kBlue);
-    plwidth(2.0);
-    plline3(static_cast<PLINT>(px.size()), px.data(), py.data(), pz.data());
-    plwidth(1.0);
-  }));
+  if (HasVerticalMotion(trajectory)) {
+    Append(&written, Figure(out_dir / "depth_profile",
+                            [&] { DrawDepthProfile(record, world, label + ": depth profile"); }));
+  }
+  if (MinClearanceRow(trajectory) >= 0) {
+    Append(&written, Figure(out_dir / "clearance",
+                            [&] { DrawClearance(trajectory, spec, label + ": clearance"); }));
+  }
 
   std::vector<Panel> states = StatePanels({&trajectory});
   ApplyStateBounds(spec, &states);

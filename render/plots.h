@@ -1,8 +1,15 @@
 #pragma once
 // Figures of a run in the style of the paper (Liu et al. 2024), drawn with PLplot's cairo
 // devices as PNG and SVG:
-//   top_view     path in the x-y plane with obstacles (ellipses) and reference/goal (Fig. 7, 9)
-//   path_3d      3-D path with the reference (Fig. 3, 11)
+//   path_3d      3-D path with the obstacles (wireframes), start, goal, seabed and reference,
+//                at equal scale on all three axes (Fig. 3, 8, 11)
+//   top_view     path in the x-y plane; each obstacle's footprint outline (dashed) and its cut
+//                at the depth the path has where it passes closest (filled), or how far the
+//                path passes above or below it; the minimum-clearance point (Fig. 7, 9)
+//   depth_profile  depth vs distance along the path with the obstacles' vertical extents where
+//                the path passes over or under them (3-D worlds only)
+//   clearance    hull clearance vs time with contact, the MPC safety margin, the expected
+//                minimum and the minimum reached (worlds with obstacles or a seabed)
 //   states       u, v, w, r, q, psi, theta, z vs time with the MPC's state bounds (Fig. 8, 10, 12)
 //   inputs       actuator inputs vs time with the actuation limits
 //   tracking_error  |p - p_ref| and per-axis errors vs time, when a reference exists (Fig. 4, 6)
@@ -13,24 +20,25 @@
 #include <vector>
 
 #include "engine/record/run_record.h"
-#include "engine/spec/world_spec.h"
+#include "engine/world/world.h"
 
 namespace auvsim {
 
 struct PlotRun {
   std::string label;
   const RunRecord* record = nullptr;
-  const WorldSpec* spec = nullptr;
+  const World* world = nullptr;  // the spec and the loaded meshes
 };
 
 // Writes into `out_dir` (created) and returns the files. Throws std::runtime_error on failure.
-std::vector<std::filesystem::path> WriteRunPlots(const RunRecord& record, const WorldSpec& spec,
+std::vector<std::filesystem::path> WriteRunPlots(const RunRecord& record, const World& world,
                                                  const std::filesystem::path& out_dir);
 // compare_top_view, compare_states and (when every run has a reference) compare_tracking_error.
 std::vector<std::filesystem::path> WriteComparisonPlots(const std::vector<PlotRun>& runs,
                                                         const std::filesystem::path& out_dir);
 
-// `auvsim plot RUNDIR...`: reads each run directory (trajectory.csv and world.resolved.yaml),
+// `auvsim plot RUNDIR...`: reads each run directory (trajectory.csv and world.resolved.yaml,
+// compiled so mesh obstacles are drawn by their triangles),
 // labels it by its directory name (made unique), writes its plots into out_dir/<label>/ and,
 // for two or more runs, the comparison plots into out_dir.
 std::vector<std::filesystem::path> PlotRuns(const std::vector<std::filesystem::path>& run_dirs,

@@ -84,7 +84,7 @@ RenderReport RenderRunDirectory(const std::filesystem::path& run_dir, const Worl
   if (want_plots) {
     const Clock::time_point plots_start = Clock::now();
     try {
-      report.plots = WriteRunPlots(record, world.spec, run_dir / "plots");
+      report.plots = WriteRunPlots(record, world, run_dir / "plots");
     } catch (const std::exception& e) {
       report.warnings.push_back(std::string("plots: ") + e.what());
     }

@@ -91,7 +91,10 @@ TEST(RenderRun, WritesFramesVideoAndPlots) {
   EXPECT_EQ(probe.count("nb_read_frames") ? probe.at("nb_read_frames") : "", "31");
   EXPECT_FALSE(fs::exists(dir / "video.mp4.ffmpeg.log"));
 
-  for (const char* stem : {"top_view", "path_3d", "states", "inputs", "tracking_error"}) {
+  // A constant-depth run: no depth profile.
+  EXPECT_FALSE(fs::exists(dir / "plots" / "depth_profile.png"));
+  for (const char* stem :
+       {"top_view", "path_3d", "clearance", "states", "inputs", "tracking_error"}) {
     const fs::path png = dir / "plots" / (std::string(stem) + ".png");
     ASSERT_TRUE(fs::exists(png)) << png;
     ExpectNonTrivialPng(png);
@@ -99,7 +102,7 @@ TEST(RenderRun, WritesFramesVideoAndPlots) {
     ASSERT_TRUE(fs::exists(svg)) << svg;
     EXPECT_GT(fs::file_size(svg), 1000u);
   }
-  EXPECT_EQ(report.plots.size(), 10u);
+  EXPECT_EQ(report.plots.size(), 12u);
 }
 
 TEST(RenderRun, RerenderAtLowerFpsRemovesStaleFrames) {
@@ -174,8 +177,7 @@ TEST(Plots, ComparisonOverlaysRuns) {
   testing::WriteTestRun(b, 2.0, 10.0);
   const World world = testing::MakeTestWorld();
   const RunRecord ra = ReadRunRecord(a), rb = ReadRunRecord(b);
-  const auto files =
-      WriteComparisonPlots({{"a", &ra, &world.spec}, {"b", &rb, &world.spec}}, a / "compare");
+  const auto files = WriteComparisonPlots({{"a", &ra, &world}, {"b", &rb, &world}}, a / "compare");
   EXPECT_EQ(files.size(), 6u);
   for (const fs::path& f : files) {
     if (f.extension() == ".png") ExpectNonTrivialPng(f);

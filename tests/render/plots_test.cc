@@ -1,0 +1,76 @@
+#include "render/plots.h"
+
+#include <gtest/gtest.h>
+
+#include "render/image.h"
+#include "tests/support/run_fixture.h"
+
+namespace auvsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The fill colour plots.cc gives an obstacle's cut at the path's depth (and its vertical
+// extent in the depth profile).
+constexpr std::uint8_t kObstacleFill[3] = {244, 182, 170};
+
+int CountColour(const fs::path& png, const std::uint8_t (&rgb)[3]) {
+  const Image image = ReadPng(png);
+  int n = 0;
+  for (size_t i = 0; i < image.rgb.size(); i += 3) {
+    n += image.rgb[i] == rgb[0] && image.rgb[i + 1] == rgb[1] && image.rgb[i + 2] == rgb[2];
+  }
+  return n;
+}
+
+// A run diving from 4 m to 9 m along y = 3, straight over the fixture world's rock (centre
+// (12, 3, 5), semi-axes 2 x 1.5 x 1.5), with the clearance falling to 0.4 m above it.
+RunRecord DivingOverTheRock() {
+  RunRecord record;
+  TrajectoryRecord& trajectory = record.trajectory;
+  trajectory.input_names = {"thrust", "rudder", "stern"};
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 0.1 * i, x = 1.5 * t;
+    VehicleState state;
+    state.position = Vec3(x, 3.0, 4.0 + 0.25 * t);
+    trajectory.t.push_back(t);
+    trajectory.states.push_back(state);
+    trajectory.inputs.push_back(Eigen::Vector3d(3.86, 0.0, 0.0));
+    trajectory.clearance.push_back(0.4 + std::abs(x - 12.0));
+  }
+  return record;
+}
+
+TEST(Plots, TopViewFillsAnObstacleOnlyWhereThePathIsAtItsDepth) {
+  const RunRecord record = DivingOverTheRock();
+  World world = testing::MakeTestWorld();
+  world.spec.obstacles.resize(1);  // the rock alone, static
+  const fs::path at_depth = testing::FreshTestDir("_at_depth");
+  WriteRunPlots(record, world, at_depth);
+  // Over the rock the path is at 5.8 m, inside its 3.5..6.5 m span: the cut is filled.
+  EXPECT_GT(CountColour(at_depth / "top_view.png", kObstacleFill), 500);
+
+  std::get<EllipsoidSpec>(world.spec.obstacles[0]).position.z() = 15.0;  // 7.7 m under the path
+  const fs::path below = testing::FreshTestDir("_below");
+  WriteRunPlots(record, world, below);
+  EXPECT_EQ(CountColour(below / "top_view.png", kObstacleFill), 0);
+}
+
+TEST(Plots, DepthProfileOfADivingRunShowsTheObstacleItPassesOver) {
+  const RunRecord record = DivingOverTheRock();
+  World world = testing::MakeTestWorld();
+  const fs::path dir = testing::FreshTestDir();
+  const std::vector<fs::path> written = WriteRunPlots(record, world, dir);
+  ASSERT_TRUE(fs::exists(dir / "depth_profile.png"));
+  ASSERT_TRUE(fs::exists(dir / "depth_profile.svg"));
+  EXPECT_GT(CountColour(dir / "depth_profile.png", kObstacleFill), 200);
+  // Moved off the path's line, the rock leaves no extent to draw.
+  std::get<EllipsoidSpec>(world.spec.obstacles[0]).position.y() = -10.0;
+  const fs::path away = testing::FreshTestDir("_away");
+  WriteRunPlots(record, world, away);
+  EXPECT_EQ(CountColour(away / "depth_profile.png", kObstacleFill), 0);
+  EXPECT_TRUE(fs::exists(dir / "clearance.png"));
+}
+
+}  // namespace
+}  // namespace auvsim
