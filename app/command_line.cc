@@ -6,7 +6,8 @@
 namespace auvsim {
 namespace {
 
-const std::vector<std::string> kCommands = {"run", "check", "render", "plot", "train-gp", "help"};
+const std::vector<std::string> kCommands = {"run",  "check",    "render", "report",
+                                            "plot", "train-gp", "help"};
 
 template <class T>
 T ParseNumber(const std::string& option, const std::string& text) {
@@ -30,9 +31,11 @@ std::string UsageText() {
 
 commands:
   run WORLD          simulate headlessly; writes trajectory.csv, metrics.json,
-                     world.resolved.yaml, run.log, frames, video.mp4 and plots
+                     world.resolved.yaml, run.log, frames, video.mp4, plots and
+                     report.html
   check WORLD        validate a world file (and its overrides) without running it
-  render RUNDIR      re-render the frames, video and plots of a finished run
+  render RUNDIR      re-render the frames, video, plots and report of a finished run
+  report RUNDIR      rewrite RUNDIR/report.html from the folder's files
   plot RUNDIR...     comparison plots of several runs (into --out, default ./plots)
   train-gp WORLD     excite the plant and fit the GP residual model (needs --out FILE)
 
@@ -105,11 +108,12 @@ CommandLine ParseCommandLine(const std::vector<std::string>& args) {
     }
   }
 
-  const bool one_input = cl.command == "run" || cl.command == "check" || cl.command == "render" ||
-                         cl.command == "train-gp";
+  const bool run_dir_input = cl.command == "render" || cl.command == "report";
+  const bool one_input =
+      cl.command == "run" || cl.command == "check" || run_dir_input || cl.command == "train-gp";
   if (one_input && cl.positional.size() != 1) {
     throw UsageError(cl.command + ": expected one " +
-                     (cl.command == "render" ? "run directory" : "world file") + ", got " +
+                     (run_dir_input ? "run directory" : "world file") + ", got " +
                      std::to_string(cl.positional.size()));
   }
   if (cl.command == "plot" && cl.positional.empty()) {

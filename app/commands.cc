@@ -12,6 +12,7 @@
 #include "engine/world/world.h"
 #include "render/plots.h"
 #include "render/render_run.h"
+#include "render/run_report.h"
 
 namespace auvsim {
 namespace {
@@ -55,7 +56,8 @@ RenderOptions RenderOptionsFrom(const CommandLine& cl) {
   return options;
 }
 
-// Renders a run directory; returns false (after saying why on stderr) when it could not.
+// Renders a run directory, then writes its report page; returns false (after saying why on
+// stderr) when either could not be made.
 bool Render(const std::filesystem::path& run_dir, const World& world, const CommandLine& cl) {
   try {
     const RenderReport report = RenderRunDirectory(run_dir, world, RenderOptionsFrom(cl));
@@ -68,9 +70,16 @@ bool Render(const std::filesystem::path& run_dir, const World& world, const Comm
                   report.video.empty() ? "" : (", " + report.video.string()).c_str(),
                   report.plots.size());
     }
-    return true;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "warning: rendering failed: %s\n", e.what());
+    return false;
+  }
+  try {
+    const std::filesystem::path page = WriteRunReport(run_dir, world);
+    if (!cl.quiet) std::printf("  report: %s\n", page.string().c_str());
+    return true;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: report failed: %s\n", e.what());
     return false;
   }
 }
@@ -112,6 +121,19 @@ int RenderCommand(const CommandLine& cl) {
   const std::filesystem::path run_dir = cl.positional[0];
   const World world = LoadRunWorld(run_dir);
   return Render(run_dir, world, cl) ? kExitOk : kExitInternalFailure;
+}
+
+int ReportCommand(const CommandLine& cl) {
+  const std::filesystem::path run_dir = cl.positional[0];
+  const World world = LoadRunWorld(run_dir);
+  try {
+    const std::filesystem::path page = WriteRunReport(run_dir, world);
+    if (!cl.quiet) std::printf("wrote %s\n", page.string().c_str());
+    return kExitOk;
+  } catch (const ReportError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
 }
 
 int PlotCommand(const CommandLine& cl) {

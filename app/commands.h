@@ -11,6 +11,7 @@ namespace auvsim {
 int RunCommand(const CommandLine& cl, const std::atomic<bool>& stop_requested);
 int CheckCommand(const CommandLine& cl);
 int RenderCommand(const CommandLine& cl);
+int ReportCommand(const CommandLine& cl);
 int PlotCommand(const CommandLine& cl);
 
 }  // namespace auvsim

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     if (cl.command == "run") return RunCommand(cl, g_stop_requested);
     if (cl.command == "check") return CheckCommand(cl);
     if (cl.command == "render") return RenderCommand(cl);
+    if (cl.command == "report") return ReportCommand(cl);
     if (cl.command == "plot") return PlotCommand(cl);
     if (cl.command == "train-gp") return TrainGpCommand(cl);
     std::fprintf(stderr, "error: '%s' is not available in this build\n", cl.command.c_str());

@@ -73,10 +73,15 @@ add_test(NAME docs/references
 set_tests_properties(docs/references PROPERTIES LABELS docs)
 
 # Pages are checked in a real browser (tests/support/check_page.py, headless Chromium): the
-# checker itself must catch each fault it claims to (one page load, a few seconds).
+# checker itself must catch each fault it claims to, and a run's report.html must show (one
+# page load each, a few seconds).
 add_test(NAME browser/check_page_catches_faults
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/support/check_page_selftest.py)
 set_tests_properties(browser/check_page_catches_faults PROPERTIES LABELS browser TIMEOUT 120)
+add_test(NAME browser/run_report_page
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/report_page_in_browser.py $<TARGET_FILE:auvsim>
+          ${PROJECT_SOURCE_DIR}/worlds/default.yaml ${PROJECT_BINARY_DIR}/browser/run_report)
+set_tests_properties(browser/run_report_page PROPERTIES LABELS browser TIMEOUT 300)
 
 # The Python API (python/): pytest under tests/python and the examples under examples/python,
 # with the module this build made. ctest passes only on exit 0, so pytest's exit 5 ("no tests
