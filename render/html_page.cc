@@ -33,6 +33,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 figure { margin: 0; }
 figure img, figure video { width: 100%; height: auto; border: 1px solid var(--line);
                            background: #fff; }
+figure video { max-width: 800px; display: block; }
 figcaption { color: var(--muted); font-size: 13px; margin-top: 4px; }
 pre { background: var(--paper); border: 1px solid var(--line); padding: 10px; overflow: auto;
       max-height: 420px; font-size: 12px; }

@@ -137,8 +137,25 @@ void Axes(const Range& x, const Range& y, bool equal_aspect, const char* x_label
   pllab(x_label, y_label, title.c_str());
 }
 
+// The corner of the plot box (x, y ranges; y up) that the fewest of `points` fall in, as
+// pllegend position flags, so the legend hides as little as possible.
+PLINT EmptiestCorner(const std::vector<std::pair<double, double>>& points, double x0, double x1,
+                     double y0, double y1) {
+  const PLINT corners[4] = {PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_TOP | PL_POSITION_LEFT,
+                            PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
+                            PL_POSITION_BOTTOM | PL_POSITION_LEFT};
+  int counts[4] = {0, 0, 0, 0};
+  for (const auto& [x, y] : points) {
+    const double fx = (x - x0) / (x1 - x0), fy = (y - y0) / (y1 - y0);
+    const bool right = fx > 0.55, left = fx<0.45, top = fy> 0.65, bottom = fy < 0.35;
+    counts[0] += top && right, counts[1] += top && left;
+    counts[2] += bottom && right, counts[3] += bottom && left;
+  }
+  return corners[std::min_element(counts, counts + 4) - counts];
+}
+
 void Legend(const std::vector<std::string>& labels, const std::vector<int>& colors,
-            const std::vector<int>& styles) {
+            const std::vector<int>& styles, PLINT position = PL_POSITION_TOP | PL_POSITION_RIGHT) {
   const int n = static_cast<int>(labels.size());
   if (n == 0) return;
   std::vector<PLINT> options(n, PL_LEGEND_LINE), line_colors(colors.begin(), colors.end()),
@@ -149,10 +166,10 @@ void Legend(const std::vector<std::string>& labels, const std::vector<int>& colo
   PLFLT width = 0, height = 0;
   plcol0(kInk);
   pllegend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.01, 0.08, kBackground,
-           kInk, 1, 0, 0, n, options.data(), 0.8, 0.8, 1.6, 0.0, text_colors.data(), texts.data(),
-           nullptr, nullptr, nullptr, nullptr, line_colors.data(), line_styles.data(),
-           line_widths.data(), nullptr, nullptr, nullptr, nullptr);
+           position | PL_POSITION_INSIDE, 0.01, 0.01, 0.08, kBackground, kInk, 1, 0, 0, n,
+           options.data(), 0.8, 0.8, 1.6, 0.0, text_colors.data(), texts.data(), nullptr, nullptr,
+           nullptr, nullptr, line_colors.data(), line_styles.data(), line_widths.data(), nullptr,
+           nullptr, nullptr, nullptr);
 }
 
 std::vector<double> Ellipse(double cx, double cy, double a, double b, bool want_x) {
@@ -416,8 +433,19 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
     }
     DrawTopViewExtras(*run.record, *run.world, &x, &y, true);
   }
-  Axes(x.Padded(), y.Padded(), true, "x (m)", "y (m)", title);
+  const Range xp = x.Padded(), yp = y.Padded();
+  Axes(xp, yp, true, "x (m)", "y (m)", title);
   DrawTopViewExtras(*runs.front().record, *runs.front().world, nullptr, nullptr, false);
+  std::vector<std::pair<double, double>> drawn;
+  for (const PlotRun& run : runs) {
+    for (const VehicleState& state : run.record->trajectory.states) {
+      drawn.emplace_back(state.position.x(), state.position.y());
+    }
+    for (size_t i = 0; i < run.world->spec.obstacles.size(); ++i) {
+      const ClosestPass pass = FindClosestPass(*run.world, *run.record, static_cast<int>(i));
+      for (const Vec2& p : FootprintOutline(pass.obstacle)) drawn.emplace_back(p.x(), p.y());
+    }
+  }
   std::vector<std::string> labels;
   std::vector<int> colors, styles;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -451,7 +479,8 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
       Label(p.x(), p.y(), "  min clearance " + Meters(first.clearance[row]), kMagenta);
     }
   }
-  Legend(labels, colors, styles);
+  // plenv with equal aspect widens one range beyond xp/yp; the box corners follow the data's.
+  Legend(labels, colors, styles, EmptiestCorner(drawn, xp.lo, xp.hi, yp.lo, yp.hi));
 }
 
 // Distance travelled along the path at each row (3-D arc length).
@@ -506,7 +535,7 @@ void DrawPath3d(const RunRecord& record, const World& world, const std::string& 
   const double scale = 1.6 / span;
   pladv(0);
   plvpor(0.0, 1.0, 0.0, 0.92);
-  plwind(-1.25, 1.25, -1.0, 1.6);
+  plwind(-1.35, 1.35, -1.05, 1.65);
   plcol0(kInk);
   plw3d(scale * (xr.hi - xr.lo), scale * (yr.hi - yr.lo), scale * (hr.hi - hr.lo), xr.lo, xr.hi,
         yr.lo, yr.hi, hr.lo, hr.hi, 30.0, 35.0);
@@ -527,6 +556,13 @@ void DrawPath3d(const RunRecord& record, const World& world, const std::string& 
   for (const auto& [id, track] : record.obstacle_tracks)
     Line3(track.positions, kGrey, 3, 1.0, -1.0);
   if (trajectory.has_reference()) Line3(trajectory.reference, kInk, 2, 1.5, -1.0);
+  // The path's shadow on the floor of the box and drop lines down to it make its depth read.
+  std::vector<Vec3> shadow;
+  for (const Vec3& p : path) shadow.emplace_back(p.x(), p.y(), -hr.lo);
+  Line3(shadow, kGrey, 1, 1.0, -1.0);
+  for (size_t i = 0; i < path.size(); i += std::max<size_t>(1, path.size() / 12)) {
+    Line3({path[i], shadow[i]}, kGrey, 3, 0.8, -1.0);
+  }
   Line3(path, kBlue, 1, 2.5, -1.0);
   const auto point = [](const Vec3& p, int color, int symbol) {
     PLFLT px = p.x(), py = p.y(), pz = -p.z();
@@ -537,8 +573,17 @@ void DrawPath3d(const RunRecord& record, const World& world, const std::string& 
   };
   point(path.front(), kBlue, 4);
   if (spec.mission.goal) point(spec.mission.goal->position, kGreen, 5);
-  Legend({"path (o start)", "goal (x)", "obstacles", "seabed"}, {kBlue, kGreen, kBrown, kSand},
-         {1, 1, 1, 1});
+  std::vector<std::string> labels = {"path (o start)", "path's shadow on the floor"};
+  std::vector<int> colors = {kBlue, kGrey}, styles = {1, 1};
+  if (spec.mission.goal)
+    labels.push_back("goal (x)"), colors.push_back(kGreen), styles.push_back(1);
+  if (!spec.obstacles.empty())
+    labels.push_back("obstacles"), colors.push_back(kBrown), styles.push_back(1);
+  if (std::isfinite(seabed))
+    labels.push_back("seabed"), colors.push_back(kSand), styles.push_back(1);
+  if (trajectory.has_reference())
+    labels.push_back("reference"), colors.push_back(kInk), styles.push_back(2);
+  Legend(labels, colors, styles);
 }
 
 // Depth vs distance along the path, depth growing downwards, with each obstacle's vertical
@@ -616,7 +661,14 @@ void DrawDepthProfile(const RunRecord& record, const World& world, const std::st
   labels.push_back("obstacle above/below the path"), colors.push_back(kRed), styles.push_back(1);
   if (std::isfinite(seabed))
     labels.push_back("seabed"), colors.push_back(kBrown), styles.push_back(1);
-  Legend(labels, colors, styles);
+  std::vector<std::pair<double, double>> drawn;  // as (s, -z): the top of the plot is shallow
+  for (size_t i = 0; i < path.size(); ++i) drawn.emplace_back(s[i], -path[i].z());
+  for (const Span& span : spans) {
+    for (size_t k = 0; k < span.s.size(); ++k) {
+      drawn.emplace_back(span.s[k], -span.top[k]), drawn.emplace_back(span.s[k], -span.bottom[k]);
+    }
+  }
+  Legend(labels, colors, styles, EmptiestCorner(drawn, sp.lo, sp.hi, -zp.hi, -zp.lo));
 }
 
 // Hull clearance vs time: contact at 0, the MPC's safety margin, the world's expected minimum
