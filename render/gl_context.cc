@@ -23,11 +23,20 @@ void GlContext::QueryStrings() {
   }
 }
 
-std::vector<std::string> GlContextBackends() { return {"osmesa"}; }
+std::vector<std::string> GlContextBackends() { return {"egl", "osmesa"}; }
 
-std::unique_ptr<GlContext> CreateGlContext(const std::string& backend) {
+std::unique_ptr<GlContext> CreateGlContext(const std::string& backend, std::string* fallback_note) {
+  if (backend == "egl") return CreateEglContext();
   if (backend == "osmesa") return CreateOsMesaContext();
-  std::string names;
+  if (backend == "auto") {
+    try {
+      return CreateEglContext();
+    } catch (const GlContextError& e) {
+      if (fallback_note) *fallback_note = std::string(e.what()) + "; falling back to osmesa";
+      return CreateOsMesaContext();
+    }
+  }
+  std::string names = "auto";
   for (const std::string& b : GlContextBackends()) names += (names.empty() ? "" : ", ") + b;
   throw GlContextError("unknown GL backend '" + backend + "' (available: " + names + ")");
 }

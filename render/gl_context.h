@@ -1,8 +1,8 @@
 #pragma once
-// An off-screen OpenGL 3.3 core context, behind a small interface so the window-system binding
-// (OSMesa today; EGL surfaceless once Mesa >= 25.1 drops OSMesa) stays in one file. The drawer
-// renders into its own framebuffer object, so a context needs no default framebuffer of any
-// particular size.
+// An off-screen OpenGL 3.3 core context, behind a small interface so each window-system binding
+// (EGL on Mesa's surfaceless platform, and OSMesa, which Mesa 25.1 removed) stays in one file.
+// The drawer renders into its own framebuffer object, so a context needs no default framebuffer
+// of any particular size.
 
 #include <memory>
 #include <stdexcept>
@@ -39,14 +39,17 @@ class GlContext {
   std::string renderer_;
 };
 
-// Backend names accepted by CreateGlContext.
+// Backend names accepted by CreateGlContext besides "auto" (render.backend in the world spec).
 std::vector<std::string> GlContextBackends();
 
-// Creates and makes current a context of `backend` ("osmesa"). Unknown names and creation
-// failures throw GlContextError with the reason and the available backends.
-std::unique_ptr<GlContext> CreateGlContext(const std::string& backend);
+// Creates and makes current a context of `backend`: "egl", "osmesa", or "auto" (EGL, and
+// OSMesa when EGL cannot be made; then `fallback_note`, if given, says why). Unknown names and
+// creation failures throw GlContextError with the reason and the available backends.
+std::unique_ptr<GlContext> CreateGlContext(const std::string& backend,
+                                           std::string* fallback_note = nullptr);
 
 // Implementations (one file each).
+std::unique_ptr<GlContext> CreateEglContext();
 std::unique_ptr<GlContext> CreateOsMesaContext();
 
 }  // namespace auvsim

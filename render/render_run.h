@@ -28,8 +28,8 @@ struct RenderOptions {
   bool frames = true;
   bool video = true;
   bool plots = true;
-  std::string backend = "osmesa";  // GL context backend, see GlContextBackends()
-  std::string ffmpeg = "ffmpeg";   // command (PATH lookup) or path
+  std::optional<std::string> backend;  // GL context: "auto", or one of GlContextBackends()
+  std::string ffmpeg = "ffmpeg";       // command (PATH lookup) or path
   // Multisampling smooths edges but costs ~2.5x draw time on llvmpipe at 640x480; off by default.
   int msaa_samples = 0;
   SceneOptions scene;

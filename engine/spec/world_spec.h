@@ -520,7 +520,8 @@ struct RenderSpec {
   int width = 640;
   int height = 480;
   double fps = 30.0;
-  std::string camera = "chase";             // "chase", "top", "orbit", "fixed"
+  std::string backend = "auto";  // GL context: "auto" (EGL, else OSMesa), "egl", "osmesa"
+  std::string camera = "chase";  // "chase", "top", "orbit", "fixed"
   Vec3 camera_position = Vec3(-10, 0, -5);  // "fixed": NED eye position
   Vec3 camera_target = Vec3::Zero();        // "fixed": NED look-at point
   bool frames = true;
@@ -533,6 +534,7 @@ struct RenderSpec {
     a->Visit("width", &width, check::InRange{16, 8192});
     a->Visit("height", &height, check::InRange{16, 8192});
     a->Visit("fps", &fps, check::InRange{1, 240});
+    a->Visit("backend", &backend, check::OneOf{"auto", "egl", "osmesa"});
     a->Visit("camera", &camera, check::OneOf{"chase", "top", "orbit", "fixed"});
     a->Visit("camera_position", &camera_position);
     a->Visit("camera_target", &camera_target);

@@ -1,5 +1,5 @@
-// Golden-image test: a tiny deterministic scene rendered with llvmpipe and compared with
-// tests/render/golden/small_scene.png.
+// Golden-image test: a tiny deterministic scene rendered with llvmpipe through each GL backend
+// (EGL surfaceless and OSMesa) and compared with tests/render/golden/small_scene.png.
 //
 // Tolerance: a pixel is "bad" when any channel differs by more than kChannelTolerance (6/255);
 // the test fails when more than kBadPixelBudget (1%) of the pixels are bad. Output was
@@ -28,7 +28,8 @@ namespace {
 constexpr int kChannelTolerance = 6;
 constexpr double kBadPixelBudget = 0.01;
 
-Image RenderSmallScene(const std::filesystem::path& dir, bool overlay) {
+Image RenderSmallScene(const std::filesystem::path& dir, bool overlay,
+                       const std::string& backend = "osmesa") {
   testing::WriteTestRun(dir, 4.0, 10.0);
   const World world = testing::MakeTestWorld();
   const RunRecord record = ReadRunRecord(dir);
@@ -38,7 +39,7 @@ Image RenderSmallScene(const std::filesystem::path& dir, bool overlay) {
   const Scene scene = builder.Build(2.0);
   const CameraView view =
       MakeCameraView({"fixed", Vec3(1.6, -2.2, 4.3), Vec3(3.6, 0.4, 5.1)}, scene, 96.0 / 64.0);
-  const auto context = CreateGlContext("osmesa");
+  const auto context = CreateGlContext(backend);
   GlDrawer drawer(*context, 96, 64, /*msaa_samples=*/0);  // the default path
   drawer.Draw(scene, view);
   Image image;
@@ -46,12 +47,13 @@ Image RenderSmallScene(const std::filesystem::path& dir, bool overlay) {
   return image;
 }
 
-TEST(GoldenImage, SmallSceneMatchesReference) {
+void ExpectMatchesGolden(const std::string& backend) {
   const auto dir = testing::FreshTestDir();
-  const Image actual = RenderSmallScene(dir, /*overlay=*/false);
+  const Image actual = RenderSmallScene(dir, /*overlay=*/false, backend);
   const std::filesystem::path golden =
       std::filesystem::path(AUVSIM_SOURCE_DIR) / "tests/render/golden/small_scene.png";
-  if (const char* update = std::getenv("AUVSIM_UPDATE_GOLDEN"); update && *update == '1') {
+  if (const char* update = std::getenv("AUVSIM_UPDATE_GOLDEN");
+      update && *update == '1' && backend == "osmesa") {
     WritePng(actual, golden);
     GTEST_SKIP() << "golden image regenerated: " << golden;
   }
@@ -78,12 +80,16 @@ TEST(GoldenImage, SmallSceneMatchesReference) {
   if (bad_fraction > kBadPixelBudget) {
     const auto out = std::filesystem::path(AUVSIM_BINARY_DIR) / "render_test_out/golden";
     std::filesystem::create_directories(out);
-    WritePng(actual, out / "small_scene.actual.png");
-    WritePng(diff, out / "small_scene.diff.png");
-    ADD_FAILURE() << bad << " bad pixels (" << 100 * bad_fraction << "% > " << 100 * kBadPixelBudget
-                  << "%), worst channel delta " << worst << "; actual and diff written to " << out;
+    WritePng(actual, out / ("small_scene." + backend + ".actual.png"));
+    WritePng(diff, out / ("small_scene." + backend + ".diff.png"));
+    ADD_FAILURE() << backend << ": " << bad << " bad pixels (" << 100 * bad_fraction << "% > "
+                  << 100 * kBadPixelBudget << "%), worst channel delta " << worst
+                  << "; actual and diff written to " << out;
   }
 }
+
+TEST(GoldenImage, SmallSceneMatchesReferenceOnOsMesa) { ExpectMatchesGolden("osmesa"); }
+TEST(GoldenImage, SmallSceneMatchesReferenceOnEgl) { ExpectMatchesGolden("egl"); }
 
 // The golden scene must show something: the yellow hull in front of the water.
 TEST(GoldenImage, SmallSceneShowsTheVehicle) {

@@ -147,7 +147,7 @@ TEST(RenderRun, FailingFfmpegIsAWarningWithItsStatus) {
 TEST(RenderRun, UnknownBackendGivesAClearError) {
   EXPECT_THAT([] { CreateGlContext("vulkan"); },
               ::testing::ThrowsMessage<GlContextError>(
-                  HasSubstr("unknown GL backend 'vulkan' (available: osmesa)")));
+                  HasSubstr("unknown GL backend 'vulkan' (available: auto, egl, osmesa)")));
   const fs::path dir = testing::FreshTestDir();
   testing::WriteTestRun(dir, 1.0, 10.0);
   RenderOptions options;
