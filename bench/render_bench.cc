@@ -94,9 +94,14 @@ Fixture& Shared() {
   return fixture;
 }
 
+// Benchmark argument "backend": 0 = OSMesa, 1 = EGL surfaceless (both llvmpipe).
+const char* Backend(const benchmark::State& state, int index) {
+  return state.range(index) == 1 ? "egl" : "osmesa";
+}
+
 void BM_DrawAndReadback(benchmark::State& state) {
   Fixture& f = Shared();
-  const auto context = CreateGlContext("osmesa");
+  const auto context = CreateGlContext(Backend(state, 1));
   GlDrawer drawer(*context, kWidth, kHeight, static_cast<int>(state.range(0)));
   Image image;
   double draw = 0, readback = 0;
@@ -118,9 +123,8 @@ void BM_DrawAndReadback(benchmark::State& state) {
   state.SetLabel(context->renderer());
 }
 BENCHMARK(BM_DrawAndReadback)
-    ->Arg(0)
-    ->Arg(4)
-    ->ArgName("msaa")
+    ->ArgsProduct({{0, 4}, {0, 1}})
+    ->ArgNames({"msaa", "backend"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -176,13 +180,14 @@ void BM_VideoEncode300Frames(benchmark::State& state) {
 }
 BENCHMARK(BM_VideoEncode300Frames)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The whole 60 s run at 30 fps through RenderRunDirectory (1801 frames). Arg 0: video only;
-// arg 1: video + PNG frames.
+// The whole 60 s run at 30 fps through RenderRunDirectory (1801 frames). with_frames 0: video
+// only; 1: video + PNG frames.
 void BM_Render60sRun(benchmark::State& state) {
   Fixture& f = Shared();
   RenderOptions options;
   options.plots = false;
   options.frames = state.range(0) == 1;
+  options.backend = Backend(state, 1);
   RenderReport report;
   for (auto _ : state) report = RenderRunDirectory(f.dir, f.world, options);
   if (!report.warnings.empty()) state.SkipWithError(report.warnings.front().c_str());
@@ -195,9 +200,8 @@ void BM_Render60sRun(benchmark::State& state) {
   state.counters["encode_s"] = report.seconds_encode;
 }
 BENCHMARK(BM_Render60sRun)
-    ->Arg(0)
-    ->Arg(1)
-    ->ArgName("with_frames")
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"with_frames", "backend"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

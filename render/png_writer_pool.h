@@ -2,6 +2,7 @@
 // Writes PNG frames on worker threads so PNG compression overlaps GL drawing. Bounded queue:
 // Submit blocks when the workers fall behind, keeping memory flat.
 
+#include <algorithm>
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
@@ -17,7 +18,9 @@ namespace auvsim {
 
 class PngWriterPool {
  public:
-  explicit PngWriterPool(int workers = 2, size_t max_queued = 8);
+  // One worker per hardware thread: PNG deflate is the costliest stage of a run with frames,
+  // and the drawing thread waits on llvmpipe's own threads most of the time.
+  explicit PngWriterPool(int workers = DefaultWorkers(), size_t max_queued = 8);
   ~PngWriterPool();  // finishes the queue
   PngWriterPool(const PngWriterPool&) = delete;
   PngWriterPool& operator=(const PngWriterPool&) = delete;
@@ -25,6 +28,9 @@ class PngWriterPool {
   void Submit(Image image, std::filesystem::path file);
   // Waits for the queue to drain; returns the first write error (empty if none).
   std::string Finish();
+  static int DefaultWorkers() {
+    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  }
   // Summed over workers (CPU-side cost, not wall time).
   double seconds_writing() const { return seconds_writing_; }
 

@@ -44,7 +44,7 @@ struct RenderReport {
   double seconds_scene = 0.0;     // building abstract scenes
   double seconds_draw = 0.0;      // GL drawing, until glFinish
   double seconds_readback = 0.0;  // glReadPixels + row flip
-  double seconds_png = 0.0;       // PNG encoding + writing, summed over the 2 worker threads
+  double seconds_png = 0.0;       // PNG encoding + writing, summed over the worker threads
   double seconds_encode = 0.0;    // piping to ffmpeg and waiting for it to finish
   double seconds_plots = 0.0;
   double seconds_total = 0.0;  // wall time of the whole call

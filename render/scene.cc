@@ -1,5 +1,6 @@
 #include "render/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -20,6 +21,22 @@ constexpr Color kGoalColor{0.25f, 0.95f, 0.35f, 0.35f};
 constexpr Color kTrailColor{0.35f, 0.95f, 1.0f, 1.0f};
 constexpr Color kReferenceColor{1.0f, 1.0f, 1.0f, 1.0f};
 constexpr Color kPlanColor{1.0f, 0.3f, 0.9f, 1.0f};
+constexpr Color kGaugeSafe{0.35f, 0.95f, 0.45f, 1.0f};
+constexpr Color kGaugeNear{1.0f, 0.7f, 0.2f, 1.0f};
+constexpr Color kGaugeUnsafe{1.0f, 0.25f, 0.2f, 1.0f};
+
+// Propeller: three blades (fin plates narrowed to 40% chord, pitched 35 degrees) on the hub
+// behind the tail cone. The spin rate is a visual cue of thrust direction, not the shaft speed
+// (which at 30 fps would alias to a standstill).
+constexpr int kPropellerBlades = 3;
+constexpr double kPropellerChordScale = 0.4;
+constexpr double kPropellerPitch = 35.0 * std::numbers::pi / 180.0;
+constexpr double kPropellerTurnsPerSecond = 0.6;
+
+// Clearance gauge in the overlay: a bar of kGaugeCells cells over [0, kGaugeFullScale] m.
+constexpr int kGaugeCells = 16;
+constexpr double kGaugeFullScale = 5.0;
+constexpr double kGaugeNearFactor = 3.0;  // "near" below this many safety margins
 constexpr Color kTextColor{1.0f, 1.0f, 1.0f, 1.0f};
 
 std::shared_ptr<const TriangleMesh> MakeSphere(int stacks, int slices) {
@@ -115,6 +132,7 @@ PrimitiveMeshes PrimitiveMeshes::Make() {
   p.quad = MakeQuad();
   p.hull = std::make_shared<TriangleMesh>(MakeMyringHullMesh());
   p.fin = std::make_shared<TriangleMesh>(MakeFinMesh());
+  p.blade = std::make_shared<TriangleMesh>(MakeFinMesh());
   return p;
 }
 
@@ -222,6 +240,24 @@ void SceneBuilder::AddVehicle(const VehicleState& state, const Eigen::VectorXd& 
     scene->meshes.push_back(
         {primitives_.fin, body * Eigen::Affine3d(fin.matrix()), kFinColor, Material::kLit});
   }
+  double thrust = 0.0;
+  for (size_t k = 0; k < names.size() && k < static_cast<size_t>(inputs.size()); ++k) {
+    if (names[k] == "thrust" || names[k] == "tau_x") thrust = inputs[k];
+  }
+  const double tail_x = geometry_.cb_from_nose - geometry_.profile.Length();
+  const double spin = 2.0 * std::numbers::pi * kPropellerTurnsPerSecond * scene->time *
+                      (thrust > 0.0   ? 1.0
+                       : thrust < 0.0 ? -1.0
+                                      : 0.0);
+  for (int k = 0; k < kPropellerBlades; ++k) {
+    Eigen::Affine3d blade = Eigen::Affine3d::Identity();
+    blade.translate(Vec3(tail_x - 0.01, 0.0, 0.0));
+    blade.rotate(
+        Eigen::AngleAxisd(spin + 2.0 * std::numbers::pi * k / kPropellerBlades, Vec3::UnitX()));
+    blade.rotate(Eigen::AngleAxisd(kPropellerPitch, Vec3::UnitZ()));
+    blade.scale(Vec3(kPropellerChordScale, 1.0, 1.0));
+    scene->meshes.push_back({primitives_.blade, body * blade, kFinColor, Material::kLit});
+  }
 }
 
 void SceneBuilder::AddObstacles(double time, Scene* scene) const {
@@ -295,6 +331,21 @@ void SceneBuilder::AddOverlay(double time, const VehicleState& state, Scene* sce
   for (size_t i = 0; i < lines.size(); ++i) {
     scene->overlay.push_back({lines[i], 4, 4 + 11 * static_cast<int>(i), kTextColor});
   }
+  if (!std::isfinite(clearance)) return;
+  // The gauge: filled cells for the clearance left, coloured by how close the hull is to the
+  // MPC's safety margin (or to contact for open loop).
+  const double margin =
+      world_.spec.controller.kind == "open_loop" ? 0.0 : world_.spec.controller.mpc.safety_margin;
+  const int filled = std::clamp(
+      static_cast<int>(std::lround(kGaugeCells * clearance / kGaugeFullScale)), 0, kGaugeCells);
+  const Color tone = clearance <= margin                            ? kGaugeUnsafe
+                     : clearance <= kGaugeNearFactor * margin + 0.5 ? kGaugeNear
+                                                                    : kGaugeSafe;
+  std::string gauge(kGaugeCells + 2, '.');
+  gauge.front() = '[';
+  gauge.back() = ']';
+  std::fill_n(gauge.begin() + 1, filled, '#');
+  scene->overlay.push_back({gauge, 4, 4 + 11 * static_cast<int>(lines.size()), tone});
 }
 
 }  // namespace auvsim

@@ -68,6 +68,7 @@ struct PrimitiveMeshes {
   std::shared_ptr<const TriangleMesh> quad;      // [-0.5, 0.5]^2 at z = 0, facing -z (up)
   std::shared_ptr<const TriangleMesh> hull;      // REMUS 100 hull, body frame
   std::shared_ptr<const TriangleMesh> fin;       // one fin plate, fin frame
+  std::shared_ptr<const TriangleMesh> blade;     // one propeller blade (a fin plate), fin frame
   static PrimitiveMeshes Make();
 };
 

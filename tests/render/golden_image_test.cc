@@ -102,8 +102,8 @@ TEST(GoldenImage, SmallSceneShowsTheVehicle) {
   EXPECT_GT(yellowish, 20) << "vehicle hull not visible";
 }
 
-// The text overlay (4 lines, 11 font units apart from y = 4, 1 pixel per unit at this size)
-// changes the top rows and nothing below them.
+// The text overlay (4 lines and the clearance gauge, 11 font units apart from y = 4, 1 pixel
+// per unit at this size) changes the top rows and nothing below them.
 TEST(GoldenImage, OverlayTextAppearsTopLeft) {
   const auto dir = testing::FreshTestDir();
   const Image plain = RenderSmallScene(dir, false), text = RenderSmallScene(dir, true);
@@ -111,7 +111,7 @@ TEST(GoldenImage, OverlayTextAppearsTopLeft) {
   for (int y = 0; y < plain.height; ++y) {
     for (int x = 0; x < plain.width; ++x) {
       const bool changed = std::abs(plain.Pixel(x, y)[0] - text.Pixel(x, y)[0]) > 40;
-      (y < 46 ? changed_text_rows : changed_elsewhere) += changed;
+      (y < 57 ? changed_text_rows : changed_elsewhere) += changed;
     }
   }
   EXPECT_GT(changed_text_rows, 100);

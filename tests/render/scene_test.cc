@@ -33,6 +33,7 @@ TEST_F(SceneTest, HoldsVehicleObstaclesSeabedAndMissionMarkers) {
   const PrimitiveMeshes& p = builder.primitives();
   EXPECT_EQ(Count(scene, p.hull, Material::kLit), 1);
   EXPECT_EQ(Count(scene, p.fin, Material::kLit), 4);
+  EXPECT_EQ(Count(scene, p.blade, Material::kLit), 3);
   EXPECT_EQ(Count(scene, p.quad, Material::kSeabed), 1);
   EXPECT_EQ(Count(scene, p.cylinder, Material::kLit), 1);
   EXPECT_EQ(Count(scene, p.cylinder, Material::kShell), 1);  // constraint shell
@@ -48,9 +49,47 @@ TEST_F(SceneTest, HoldsVehicleObstaclesSeabedAndMissionMarkers) {
   EXPECT_EQ(scene.lines[0].points.size(), 21u);
   EXPECT_NEAR(scene.lines[0].points.back().x(), 3.0, 1e-9);
   EXPECT_EQ(scene.lines[1].points.size(), 5u);
-  ASSERT_EQ(scene.overlay.size(), 4u);
+  ASSERT_EQ(scene.overlay.size(), 5u);
   EXPECT_THAT(scene.overlay[0].text, ::testing::HasSubstr("2.00 s"));
   EXPECT_THAT(scene.overlay[3].text, ::testing::HasSubstr("9.60 m"));
+  // The gauge saturates above its 5 m full scale and is green far from the 0.3 m margin.
+  EXPECT_EQ(scene.overlay[4].text, "[################]");
+  EXPECT_GT(scene.overlay[4].color.g, 0.9f);
+}
+
+TEST_F(SceneTest, ClearanceGaugeFillsWithClearanceAndTurnsRedInsideTheMargin) {
+  world_.spec.controller.mpc.safety_margin = 12.0;  // the fixture's 9.6 m at t = 2 s is inside
+  const Scene inside = SceneBuilder(world_, record_).Build(2.0);
+  EXPECT_EQ(inside.overlay[4].text, "[################]");
+  EXPECT_GT(inside.overlay[4].color.r, 0.9f);
+  EXPECT_LT(inside.overlay[4].color.g, 0.3f);
+  world_.spec.controller.mpc.safety_margin = 0.3;
+  record_.trajectory.clearance.assign(record_.trajectory.clearance.size(), 2.5);
+  const Scene half = SceneBuilder(world_, record_).Build(2.0);  // 2.5 of 5 m: half full
+  EXPECT_EQ(half.overlay[4].text, "[########........]");
+}
+
+TEST_F(SceneTest, PropellerTurnsUnderThrust) {
+  const SceneBuilder builder(world_, record_);
+  const auto first_blade = [&](double t) {
+    const Scene scene = builder.Build(t);
+    Eigen::Affine3d body = Eigen::Affine3d::Identity(), blade = body;
+    for (const SceneMesh& item : scene.meshes) {
+      if (item.mesh == builder.primitives().hull) body = item.pose;
+    }
+    for (const SceneMesh& item : scene.meshes) {
+      if (item.mesh == builder.primitives().blade) {
+        blade = body.inverse() * item.pose;
+        break;
+      }
+    }
+    return blade;
+  };
+  const Eigen::Affine3d a = first_blade(0.0), b = first_blade(0.5);
+  // Just behind the tail cone (0.72 m aft of the CB), on the axis, turned between the times.
+  EXPECT_NEAR(a.translation().x(), 0.611 - 1.3327 - 0.01, 1e-3);
+  EXPECT_NEAR(a.translation().tail<2>().norm(), 0.0, 1e-12);
+  EXPECT_GT((a.linear() - b.linear()).norm(), 0.5);
 }
 
 TEST_F(SceneTest, FinsFollowTheRecordedRudder) {
