@@ -32,7 +32,7 @@ void PrepareOutputDirectory(const std::filesystem::path& dir) {
         run_schema::kResolvedWorldFile}) {
     std::filesystem::remove(dir / name, error);
   }
-  for (std::string_view name : {"frames", "plots", "video.mp4"}) {
+  for (std::string_view name : {"frames", "plots", "video.mp4", "report.html"}) {
     std::filesystem::remove_all(dir / name, error);
   }
 }

@@ -143,6 +143,24 @@ expect:
   fs::remove_all(dir);
 }
 
+// `auvsim report RUNDIR` rewrites the page from the folder alone; a folder whose metrics.json
+// is gone is bad input (exit 2, the file named), and no page is left behind.
+TEST(CliEndToEnd, ReportRewritesThePageAndRejectsAFolderWithoutMetrics) {
+  const fs::path dir = TempDir("report");
+  const fs::path world = WriteWorld(dir, "turn", kTurn);
+  ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "o", "--no-render", "--quiet"}, dir / "log"),
+            0);
+  EXPECT_FALSE(fs::exists(dir / "o" / "report.html"));  // --no-render: no page either
+  EXPECT_EQ(RunAuvsim({"report", dir / "o", "--quiet"}, dir / "log"), 0);
+  EXPECT_THAT(ReadAll(dir / "o" / "report.html"), HasSubstr("<td class=\"pass\">"));
+  fs::remove(dir / "o" / "report.html");
+  fs::remove(dir / "o" / "metrics.json");
+  EXPECT_EQ(RunAuvsim({"report", dir / "o"}, dir / "log"), 2);
+  EXPECT_THAT(ReadAll(dir / "log"), HasSubstr("metrics.json: missing"));
+  EXPECT_FALSE(fs::exists(dir / "o" / "report.html"));
+  fs::remove_all(dir);
+}
+
 TEST(CliEndToEnd, InterruptLeavesValidFilesMarkedIncomplete) {
   const fs::path dir = TempDir("interrupt");
   // Long enough that the signal lands mid-run (~1000x real time: minutes of sim per second).

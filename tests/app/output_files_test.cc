@@ -71,9 +71,11 @@ TEST(OutputDirectory, ClearsStaleRunFilesAndKeepsOthers) {
   const fs::path dir = FreshDir("outdir");
   WriteFileAtomically(dir / "plan.csv", "old");
   WriteFileAtomically(dir / "notes.txt", "mine");
+  WriteFileAtomically(dir / "report.html", "a page of the previous run");
   fs::create_directories(dir / "frames");
   PrepareOutputDirectory(dir);
   EXPECT_FALSE(fs::exists(dir / "plan.csv"));
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
   EXPECT_FALSE(fs::exists(dir / "frames"));
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   fs::remove_all(dir);
