@@ -28,8 +28,8 @@ struct RenderOptions {
   bool frames = true;
   bool video = true;
   bool plots = true;
-  std::string backend = "osmesa";  // GL context backend, see GlContextBackends()
-  std::string ffmpeg = "ffmpeg";   // command (PATH lookup) or path
+  std::optional<std::string> backend;  // GL context: "auto", or one of GlContextBackends()
+  std::string ffmpeg = "ffmpeg";       // command (PATH lookup) or path
   // Multisampling smooths edges but costs ~2.5x draw time on llvmpipe at 640x480; off by default.
   int msaa_samples = 0;
   SceneOptions scene;
@@ -44,7 +44,7 @@ struct RenderReport {
   double seconds_scene = 0.0;     // building abstract scenes
   double seconds_draw = 0.0;      // GL drawing, until glFinish
   double seconds_readback = 0.0;  // glReadPixels + row flip
-  double seconds_png = 0.0;       // PNG encoding + writing, summed over the 2 worker threads
+  double seconds_png = 0.0;       // PNG encoding + writing, summed over the worker threads
   double seconds_encode = 0.0;    // piping to ffmpeg and waiting for it to finish
   double seconds_plots = 0.0;
   double seconds_total = 0.0;  // wall time of the whole call
