@@ -72,6 +72,12 @@ add_test(NAME docs/references
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_references.cmake)
 set_tests_properties(docs/references PROPERTIES LABELS docs)
 
+# Pages are checked in a real browser (tests/support/check_page.py, headless Chromium): the
+# checker itself must catch each fault it claims to (one page load, a few seconds).
+add_test(NAME browser/check_page_catches_faults
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/support/check_page_selftest.py)
+set_tests_properties(browser/check_page_catches_faults PROPERTIES LABELS browser TIMEOUT 120)
+
 # The Python API (python/): pytest under tests/python and the examples under examples/python,
 # with the module this build made. ctest passes only on exit 0, so pytest's exit 5 ("no tests
 # collected") fails, and tests/python/conftest.py fails a session that ran fewer tests than it
