@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -13,6 +14,8 @@
 #include "engine/spec/world_spec.h"
 
 namespace auvsim {
+
+struct ConfigNode;
 
 struct SourceLocation {
   std::string file;  // world file path as given, or "<command line>" for --set
@@ -56,6 +59,22 @@ LoadedWorld LoadWorldFile(const std::filesystem::path& file,
 LoadedWorld LoadWorldString(std::string_view yaml, const std::string& display_name,
                             const std::vector<std::string>& overrides = {},
                             const std::filesystem::path& base_dir = ".");
+
+// A world file parsed once (includes resolved, nothing read yet), from which worlds with
+// different overrides are loaded without re-reading or re-parsing the files: a sweep validates
+// every run's overrides against its base world this way before anything runs.
+class WorldTemplate {
+ public:
+  static WorldTemplate FromFile(const std::filesystem::path& file);
+  // Same result as LoadWorldFile(file, overrides), throwing the same SpecError.
+  LoadedWorld Load(const std::vector<std::string>& overrides) const;
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  WorldTemplate() = default;
+  std::shared_ptr<const ConfigNode> root_;  // shared: copies of a template are cheap
+  std::filesystem::path file_;
+};
 
 // The fully resolved world (every default filled in) as YAML that loads back to the same spec.
 std::string WriteWorldYaml(const WorldSpec& spec);
