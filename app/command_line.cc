@@ -6,7 +6,8 @@
 namespace auvsim {
 namespace {
 
-const std::vector<std::string> kCommands = {"run", "check", "render", "plot", "train-gp", "help"};
+const std::vector<std::string> kCommands = {"run",      "check", "render", "plot",
+                                            "train-gp", "sweep", "help"};
 
 template <class T>
 T ParseNumber(const std::string& option, const std::string& text) {
@@ -35,6 +36,11 @@ commands:
   render RUNDIR      re-render the frames, video and plots of a finished run
   plot RUNDIR...     comparison plots of several runs (into --out, default ./plots)
   train-gp WORLD     excite the plant and fit the GP residual model (needs --out FILE)
+  sweep FILE --out DIR   expand a sweep file into DIR/manifest.csv and run every run
+                         (DIR/runs/<id>/), see docs/sweeps.md
+  sweep resume DIR   run what has no complete metrics.json yet
+  sweep status DIR   succeeded / failed / running / pending runs, failures by reason
+  sweep report DIR   results.csv, summary.json, plots and report.html (--by KEY groups)
 
 options:
   --out DIR          output folder (run: default runs/<world name>/)
@@ -47,6 +53,16 @@ options:
   --no-plots         skip plots/
   --camera NAME      chase, top, orbit or fixed
   --width W, --height H, --fps F   render size and rate
+
+sweep options:
+  -j N, --jobs N     local executor: runs at once (default: all cores)
+  --by KEY           report: group the summary by a manifest column
+  --executor NAME    local (default) or slurm
+  --partition P, --account A, --time T, --qos Q   sbatch options (slurm)
+  --sbatch-arg ARG   one more sbatch argument, repeatable (slurm)
+  --chunk-size N     runs per array task (slurm; default: about 5 minutes of runs)
+  --max-parallel P   at most P array tasks at once, sbatch --array=...%P (slurm)
+  --dry-run          print the sbatch command and script instead of submitting (slurm)
 
 exit codes: 0 completed and every expectation held; 1 an expectation failed;
             2 bad command line or world file; 3 internal failure; 130 interrupted
@@ -96,6 +112,37 @@ CommandLine ParseCommandLine(const std::vector<std::string>& args) {
       cl.height = ParseNumber<int>(arg, value());
     } else if (arg == "--fps") {
       cl.fps = ParseNumber<double>(arg, value());
+    } else if (arg == "-j" || arg == "--jobs") {
+      cl.jobs = ParseNumber<int>(arg, value());
+      if (*cl.jobs < 1) throw UsageError(arg + ": expected at least 1, got " + args[i]);
+    } else if (arg == "--by") {
+      cl.by = value();
+    } else if (arg == "--executor") {
+      cl.executor = value();
+      if (cl.executor != "local" && cl.executor != "slurm") {
+        throw UsageError("--executor: expected local or slurm, got '" + cl.executor + "'");
+      }
+    } else if (arg == "--partition") {
+      cl.slurm.partition = value();
+    } else if (arg == "--account") {
+      cl.slurm.account = value();
+    } else if (arg == "--time") {
+      cl.slurm.time = value();
+    } else if (arg == "--qos") {
+      cl.slurm.qos = value();
+    } else if (arg == "--sbatch-arg") {
+      cl.slurm.sbatch_args.push_back(value());
+    } else if (arg == "--chunk-size") {
+      cl.slurm.chunk_size = ParseNumber<int>(arg, value());
+      if (*cl.slurm.chunk_size < 1) throw UsageError(arg + ": expected at least 1");
+    } else if (arg == "--max-parallel") {
+      cl.slurm.max_parallel = ParseNumber<int>(arg, value());
+      if (*cl.slurm.max_parallel < 1) throw UsageError(arg + ": expected at least 1");
+    } else if (arg == "--chunk") {
+      cl.slurm.chunk = ParseNumber<int>(arg, value());
+      if (*cl.slurm.chunk < 0) throw UsageError(arg + ": expected 0 or more");
+    } else if (arg == "--dry-run") {
+      cl.slurm.dry_run = true;
     } else if (arg == "--help" || arg == "-h") {
       cl.command = "help";
     } else if (arg.starts_with("--")) {
@@ -116,6 +163,23 @@ CommandLine ParseCommandLine(const std::vector<std::string>& args) {
     throw UsageError("plot: expected at least one run directory");
   }
   if (cl.command == "train-gp" && !cl.out) throw UsageError("train-gp: --out FILE is required");
+  if (cl.command == "sweep") {
+    const bool on_folder =
+        !cl.positional.empty() && (cl.positional[0] == "resume" || cl.positional[0] == "status" ||
+                                   cl.positional[0] == "report" || cl.positional[0] == "run-chunk");
+    if (on_folder && cl.positional.size() != 2) {
+      throw UsageError("sweep " + cl.positional[0] + ": expected one sweep folder, got " +
+                       std::to_string(cl.positional.size() - 1));
+    }
+    if (!on_folder && cl.positional.size() != 1) {
+      throw UsageError("sweep: expected one sweep file (or resume|status|report DIR), got " +
+                       std::to_string(cl.positional.size()) + " argument(s)");
+    }
+    if (!on_folder && !cl.out) throw UsageError("sweep: --out DIR is required");
+    if (cl.positional[0] == "run-chunk" && (!cl.slurm.chunk || !cl.slurm.chunk_size)) {
+      throw UsageError("sweep run-chunk: --chunk K and --chunk-size S are required");
+    }
+  }
   return cl;
 }
 

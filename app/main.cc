@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/sweep_command.h"
 #include "app/train_gp_command.h"
 #include "engine/spec/load_world.h"
 
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
     if (cl.command == "render") return RenderCommand(cl);
     if (cl.command == "plot") return PlotCommand(cl);
     if (cl.command == "train-gp") return TrainGpCommand(cl);
+    if (cl.command == "sweep") return SweepCommand(cl, g_stop_requested);
     std::fprintf(stderr, "error: '%s' is not available in this build\n", cl.command.c_str());
     return kExitInternalFailure;
   } catch (const UsageError& e) {

@@ -490,4 +490,129 @@ std::vector<fs::path> WriteComparisonPlots(const std::vector<PlotRun>& runs,
   return written;
 }
 
+std::vector<fs::path> WriteRatePlot(const fs::path& stem, const std::string& title,
+                                    const std::string& x_label, const RateSeries& series) {
+  fs::create_directories(stem.parent_path());
+  return Figure(stem, [&] {
+    Range x;
+    x.Add(series.x);
+    const bool categorical = !series.tick_labels.empty();
+    Range xr = categorical ? Range{-0.5, static_cast<double>(series.tick_labels.size()) - 0.5}
+                           : x.Padded(0.08, 1e-9);
+    plcol0(kInk);
+    plenv(xr.lo, xr.hi, -0.05, 1.05, 0, categorical ? -2 : 2);
+    if (categorical) {
+      plbox("bc", 0, 0, "bcnstg", 0.2, 0);
+      for (size_t i = 0; i < series.tick_labels.size(); ++i) {
+        const double position = (static_cast<double>(i) + 0.5) / series.tick_labels.size();
+        plmtex("b", 1.5, position, 0.5, series.tick_labels[i].c_str());
+      }
+    }
+    pllab(x_label.c_str(), "success rate (Wilson 95 %)", title.c_str());
+    const size_t n = series.x.size();
+    if (n == 0) return;
+    plcol0(kBlue);
+    plwidth(2.0);
+    plerry(static_cast<PLINT>(n), series.x.data(), series.lower.data(), series.upper.data());
+    plline(static_cast<PLINT>(n), series.x.data(), series.rate.data());
+    plwidth(1.0);
+    plpoin(static_cast<PLINT>(n), series.x.data(), series.rate.data(), 17);
+  });
+}
+
+std::vector<fs::path> WriteHistogramPlot(const fs::path& stem, const std::string& title,
+                                         const std::string& x_label,
+                                         const std::vector<double>& values, int bins) {
+  fs::create_directories(stem.parent_path());
+  std::vector<double> finite;
+  for (double v : values) {
+    if (std::isfinite(v)) finite.push_back(v);
+  }
+  return Figure(stem, [&] {
+    Range x;
+    x.Add(finite);
+    const Range xr = x.Padded(0.02, 1e-3);
+    std::vector<double> counts(std::max(1, bins), 0.0);
+    const double width = (xr.hi - xr.lo) / counts.size();
+    for (double v : finite) {
+      const size_t bin = std::min(counts.size() - 1, static_cast<size_t>((v - xr.lo) / width));
+      counts[bin] += 1.0;
+    }
+    const double top = *std::max_element(counts.begin(), counts.end());
+    plcol0(kInk);
+    plenv(xr.lo, xr.hi, 0.0, std::max(1.0, top * 1.1), 0, 0);
+    pllab(x_label.c_str(), "runs", title.c_str());
+    for (size_t i = 0; i < counts.size(); ++i) {
+      if (counts[i] == 0) continue;
+      PLFLT bx[] = {xr.lo + i * width, xr.lo + (i + 1) * width, xr.lo + (i + 1) * width,
+                    xr.lo + i * width};
+      PLFLT by[] = {0, 0, counts[i], counts[i]};
+      plcol0(kCyan);
+      plfill(4, bx, by);
+      plcol0(kInk);
+      plline(4, bx, by);
+    }
+  });
+}
+
+std::vector<fs::path> WriteCdfPlot(
+    const fs::path& stem, const std::string& title, const std::string& x_label,
+    const std::vector<std::pair<std::string, std::vector<double>>>& samples) {
+  fs::create_directories(stem.parent_path());
+  return Figure(stem, [&] {
+    Range x;
+    for (const auto& [label, values] : samples) x.Add(values);
+    plcol0(kInk);
+    plenv(x.Padded(0.02, 1e-3).lo, x.Padded(0.02, 1e-3).hi, 0.0, 1.02, 0, 0);
+    pllab(x_label.c_str(), "fraction of runs", title.c_str());
+    std::vector<std::string> labels;
+    std::vector<int> colors, styles;
+    for (size_t k = 0; k < samples.size(); ++k) {
+      std::vector<double> sorted;
+      for (double v : samples[k].second) {
+        if (std::isfinite(v)) sorted.push_back(v);
+      }
+      if (sorted.empty()) continue;
+      std::sort(sorted.begin(), sorted.end());
+      std::vector<double> sx, sy;  // a step function
+      for (size_t i = 0; i < sorted.size(); ++i) {
+        sx.push_back(sorted[i]);
+        sy.push_back(static_cast<double>(i) / sorted.size());
+        sx.push_back(sorted[i]);
+        sy.push_back(static_cast<double>(i + 1) / sorted.size());
+      }
+      const int color = kRunColors[k % std::size(kRunColors)];
+      Line(sx, sy, color);
+      labels.push_back(samples[k].first);
+      colors.push_back(color);
+      styles.push_back(1);
+    }
+    Legend(labels, colors, styles);
+  });
+}
+
+std::vector<fs::path> WritePathOverlayPlot(const fs::path& stem, const std::string& title,
+                                           const std::vector<PlotRun>& runs,
+                                           const std::vector<bool>& succeeded) {
+  if (runs.empty()) throw std::invalid_argument("path overlay: no runs");
+  fs::create_directories(stem.parent_path());
+  return Figure(stem, [&] {
+    Range x, y;
+    for (const PlotRun& run : runs) {
+      const std::vector<Vec3> path = Positions(run.record->trajectory);
+      x.Add(Component(path, 0));
+      y.Add(Component(path, 1));
+    }
+    DrawTopViewExtras(*runs.front().record, *runs.front().spec, &x, &y, true);
+    Axes(x.Padded(), y.Padded(), true, "x (m)", "y (m)", title);
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const std::vector<Vec3> path = Positions(runs[i].record->trajectory);
+      Line(Component(path, 0), Component(path, 1),
+           i < succeeded.size() && succeeded[i] ? kBlue : kRed, 1, 1.0);
+    }
+    DrawTopViewExtras(*runs.front().record, *runs.front().spec, nullptr, nullptr, false);
+    Legend({"succeeded", "failed"}, {kBlue, kRed}, {1, 1});
+  });
+}
+
 }  // namespace auvsim

@@ -36,4 +36,29 @@ std::vector<std::filesystem::path> WriteComparisonPlots(const std::vector<PlotRu
 std::vector<std::filesystem::path> PlotRuns(const std::vector<std::filesystem::path>& run_dirs,
                                             const std::filesystem::path& out_dir);
 
+// Figures of a sweep (`auvsim sweep report`).
+// A rate with its interval per x: numeric x, or categories (tick_labels, x = 0, 1, ...).
+struct RateSeries {
+  std::vector<double> x, rate, lower, upper;
+  std::vector<std::string> tick_labels;
+};
+std::vector<std::filesystem::path> WriteRatePlot(const std::filesystem::path& stem,
+                                                 const std::string& title,
+                                                 const std::string& x_label,
+                                                 const RateSeries& series);
+std::vector<std::filesystem::path> WriteHistogramPlot(const std::filesystem::path& stem,
+                                                      const std::string& title,
+                                                      const std::string& x_label,
+                                                      const std::vector<double>& values, int bins);
+// Empirical CDFs, one line per labelled sample.
+std::vector<std::filesystem::path> WriteCdfPlot(
+    const std::filesystem::path& stem, const std::string& title, const std::string& x_label,
+    const std::vector<std::pair<std::string, std::vector<double>>>& samples);
+// Every run's path in the x-y plane (blue: succeeded, red: failed) over the first run's
+// obstacles and goal.
+std::vector<std::filesystem::path> WritePathOverlayPlot(const std::filesystem::path& stem,
+                                                        const std::string& title,
+                                                        const std::vector<PlotRun>& runs,
+                                                        const std::vector<bool>& succeeded);
+
 }  // namespace auvsim
