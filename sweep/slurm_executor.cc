@@ -98,6 +98,15 @@ std::string Submit(const std::vector<std::string>& argv) {
   return last.substr(0, last.find(';'));
 }
 
+// DIR/slurm/jobs.json: one entry per submission; an empty array when absent or unreadable.
+nlohmann::ordered_json ReadJobs(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return nlohmann::ordered_json::array();
+  auto jobs = nlohmann::ordered_json::parse(std::string(std::istreambuf_iterator<char>(in), {}),
+                                            nullptr, false);
+  return jobs.is_array() ? jobs : nlohmann::ordered_json::array();
+}
+
 }  // namespace
 
 int DefaultChunkSize(size_t runs, double sim_seconds, size_t max_array_size) {
@@ -139,8 +148,11 @@ std::string SharedFilesystemWarning(const fs::path& path) {
 SlurmSubmission SubmitToSlurm(const SweepDir& dir, const SlurmSubmitOptions& options) {
   SlurmSubmission s;
   const size_t runs = dir.manifest.runs.size();
+  const nlohmann::ordered_json previous = ReadJobs(dir.root / "slurm" / "jobs.json");
   if (options.chunk_size) {
     s.chunk_size = *options.chunk_size;
+  } else if (!previous.empty()) {
+    s.chunk_size = previous.back().value("chunk_size", 1);  // resume keeps the chunks
   } else {
     const double duration =
         WorldTemplate::FromFile(dir.world).Load(dir.manifest.Overrides(0)).spec.mission.duration;
@@ -162,8 +174,8 @@ SlurmSubmission SubmitToSlurm(const SweepDir& dir, const SlurmSubmitOptions& opt
 
   const fs::path slurm = dir.root / "slurm";
   fs::create_directories(slurm);
-  const fs::path task_script = slurm / "task.sh";
-  const fs::path report_script = slurm / "report.sh";
+  const fs::path task_script = fs::absolute(slurm / "task.sh");
+  const fs::path report_script = fs::absolute(slurm / "report.sh");
   WriteFileAtomically(task_script, kTaskScript);
   WriteFileAtomically(report_script, kReportScript);
   fs::permissions(task_script, fs::perms::owner_exec, fs::perm_options::add);
@@ -214,16 +226,8 @@ SlurmSubmission SubmitToSlurm(const SweepDir& dir, const SlurmSubmitOptions& opt
   s.report_argv.push_back(root.string());
   s.report_job_id = Submit(s.report_argv);
 
-  // The jobs of every submission, for status.
-  nlohmann::ordered_json jobs = nlohmann::ordered_json::array();
-  if (const auto text = [&]() -> std::optional<std::string> {
-        std::ifstream in(slurm / "jobs.json");
-        if (!in) return std::nullopt;
-        return std::string(std::istreambuf_iterator<char>(in), {});
-      }()) {
-    jobs = nlohmann::ordered_json::parse(*text, nullptr, false);
-    if (!jobs.is_array()) jobs = nlohmann::ordered_json::array();
-  }
+  // The jobs of every submission, for status and resume.
+  nlohmann::ordered_json jobs = previous;
   jobs.push_back({{"array_job", s.array_job_id},
                   {"report_job", s.report_job_id},
                   {"chunk_size", s.chunk_size},
@@ -233,11 +237,8 @@ SlurmSubmission SubmitToSlurm(const SweepDir& dir, const SlurmSubmitOptions& opt
 }
 
 std::vector<std::string> SlurmQueueState(const SweepDir& dir) {
-  std::ifstream in(dir.root / "slurm" / "jobs.json");
-  if (!in) return {};
-  const auto jobs = nlohmann::ordered_json::parse(
-      std::string(std::istreambuf_iterator<char>(in), {}), nullptr, false);
-  if (!jobs.is_array() || jobs.empty()) return {};
+  const nlohmann::ordered_json jobs = ReadJobs(dir.root / "slurm" / "jobs.json");
+  if (jobs.empty()) return {};
   std::string ids;
   for (const auto& j : jobs) {
     for (const char* key : {"array_job", "report_job"}) {

@@ -73,6 +73,19 @@ add_test(NAME docs/references
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_references.cmake)
 set_tests_properties(docs/references PROPERTIES LABELS docs)
 
+# The Slurm executor on a localhost cluster (scripts/slurm-local.sh, started by the fixture;
+# idempotent, so a cluster scripts/test.sh already brought up is reused).
+set(auvsim_slurm_conf "SLURM_CONF=$ENV{AUVSIM_SLURM_DIR}/slurm.conf")
+if(NOT DEFINED ENV{AUVSIM_SLURM_DIR})
+  set(auvsim_slurm_conf "SLURM_CONF=/tmp/auvsim-slurm/slurm.conf")
+endif()
+add_test(NAME slurm/up COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local.sh up)
+set_tests_properties(slurm/up PROPERTIES LABELS slurm FIXTURES_SETUP slurm TIMEOUT 120)
+add_test(NAME slurm/sweep_executor
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_slurm_test.py $<TARGET_FILE:auvsim>)
+set_tests_properties(slurm/sweep_executor PROPERTIES LABELS slurm FIXTURES_REQUIRED slurm
+  ENVIRONMENT "${auvsim_slurm_conf}" TIMEOUT 600)
+
 # Pages are checked in a real browser (tests/support/check_page.py, headless Chromium): the
 # checker itself must catch each fault it claims to (one page load, a few seconds).
 add_test(NAME browser/check_page_catches_faults
