@@ -60,6 +60,19 @@ struct ActuationSpec {
   }
 };
 
+// The physical envelope the loader accepts: far beyond anything a REMUS 100 or its water
+// sees (top speed ~2.5 m/s, currents rarely above 2 m/s), yet small enough that the plant's
+// quadratic drag and the integrators stay finite. A value outside is a range error at load,
+// not a non-finite state at t = 0.1 s.
+namespace envelope {
+inline constexpr check::InRange kPosition{-1e6, 1e6};         // m, any NED coordinate
+inline constexpr check::InRange kHeading{-1e3, 1e3};          // rad (psi may wind up)
+inline constexpr check::InRange kLinearSpeed{-20.0, 20.0};    // m/s, body u, v, w
+inline constexpr check::InRange kAngularRate{-10.0, 10.0};    // rad/s, body p, q, r
+inline constexpr check::InRange kCurrent{-10.0, 10.0};        // m/s, each NED component
+inline constexpr check::InRange kObstacleSpeed{-50.0, 50.0};  // m/s, each NED component
+}  // namespace envelope
+
 struct InitialStateSpec {
   // NED position of the CB (m), zyx Euler angles (rad), body velocities (m/s, rad/s).
   double x = 0, y = 0, z = 0;
@@ -77,18 +90,18 @@ struct InitialStateSpec {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("x", &x);
-    a->Visit("y", &y);
-    a->Visit("z", &z);
+    a->Visit("x", &x, envelope::kPosition);
+    a->Visit("y", &y, envelope::kPosition);
+    a->Visit("z", &z, envelope::kPosition);
     a->Visit("phi", &phi, check::InRange{-3.141592653589793, 3.141592653589793});
     a->Visit("theta", &theta, check::InRange{-1.5, 1.5});
-    a->Visit("psi", &psi);
-    a->Visit("u", &u);
-    a->Visit("v", &v);
-    a->Visit("w", &w);
-    a->Visit("p", &p);
-    a->Visit("q", &q);
-    a->Visit("r", &r);
+    a->Visit("psi", &psi, envelope::kHeading);
+    a->Visit("u", &u, envelope::kLinearSpeed);
+    a->Visit("v", &v, envelope::kLinearSpeed);
+    a->Visit("w", &w, envelope::kLinearSpeed);
+    a->Visit("p", &p, envelope::kAngularRate);
+    a->Visit("q", &q, envelope::kAngularRate);
+    a->Visit("r", &r, envelope::kAngularRate);
   }
 };
 
@@ -137,7 +150,7 @@ struct GaussMarkovSpec {
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("time_constant", &time_constant, check::NonNegative{});
-    a->Visit("sigma", &sigma, check::NonNegative{});
+    a->Visit("sigma", &sigma, check::InRange{0.0, 10.0});
   }
 };
 
@@ -147,7 +160,7 @@ struct CurrentSpec {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("velocity", &velocity);
+    a->Visit("velocity", &velocity, envelope::kCurrent);
     a->Visit("gauss_markov", &gauss_markov);
   }
 };
@@ -178,7 +191,7 @@ struct MotionSpec {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("velocity", &velocity);
+    a->Visit("velocity", &velocity, envelope::kObstacleSpeed);
     a->Visit("trigger_distance", &trigger_distance, check::NonNegative{});
     a->Visit("stop", &stop, check::OneOf{"passed", "never"});
   }
@@ -192,7 +205,7 @@ struct EllipsoidSpec {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("position", &position);
+    a->Visit("position", &position, envelope::kPosition);
     a->Visit("radii", &radii, check::Positive{});
     a->Visit("motion", &motion);
   }
@@ -209,7 +222,7 @@ struct CylinderSpec {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("position", &position);
+    a->Visit("position", &position, envelope::kPosition);
     a->Visit("radii", &radii, check::Positive{});
     a->Visit("height", &height, check::Positive{});
     a->Visit("motion", &motion);
@@ -227,7 +240,7 @@ struct MeshSpec {
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("file", &file);
-    a->Visit("position", &position);
+    a->Visit("position", &position, envelope::kPosition);
     a->Visit("orientation", &orientation);
     a->Visit("scale", &scale, check::Positive{});
     a->Visit("motion", &motion);
@@ -245,7 +258,7 @@ struct GoalSpec {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("position", &position);
+    a->Visit("position", &position, envelope::kPosition);
     a->Visit("tolerance", &tolerance, check::Positive{});
   }
 };

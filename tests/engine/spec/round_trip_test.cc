@@ -29,7 +29,9 @@ WorldSpec RichWorld() {
   w.vehicle.coefficients.Nrr = -1.0 / 3.0;
   w.vehicle.initial.x = 5e-324;  // smallest denormal
   w.vehicle.initial.y = -0.0;
-  w.vehicle.initial.z = 1.7976931348623157e308;
+  w.vehicle.initial.z = 123.45678901234567;
+  // The largest double, where the loader's physical envelope allows it.
+  w.environment.seabed_depth = 1.7976931348623157e308;
   w.vehicle.actuation.rudder.rate = 0.5;
   w.environment.current.velocity = Vec3(0.1, -0.2, 1e-17);
   EllipsoidSpec e;
@@ -91,7 +93,8 @@ TEST(RoundTrip, RichWorldIsBitIdentical) {
   EXPECT_EQ(w.vehicle.coefficients.Nrr, -1.0 / 3.0);
   EXPECT_EQ(w.vehicle.initial.x, 5e-324);
   EXPECT_TRUE(std::signbit(w.vehicle.initial.y));
-  EXPECT_EQ(w.vehicle.initial.z, 1.7976931348623157e308);
+  EXPECT_EQ(w.vehicle.initial.z, 123.45678901234567);
+  EXPECT_EQ(w.environment.seabed_depth, 1.7976931348623157e308);
   ASSERT_EQ(w.obstacles.size(), 3u);
   ASSERT_TRUE(std::holds_alternative<EllipsoidSpec>(w.obstacles[0]));
   ASSERT_TRUE(std::holds_alternative<CylinderSpec>(w.obstacles[1]));
