@@ -7,7 +7,7 @@
 namespace auvsim {
 namespace {
 
-// SplitMix64 (Steele, Lea, Flood 2014): a portable generator whose outputs are the same on
+// SplitMix64 (docs/references.md#splitmix): a portable generator whose outputs are the same on
 // every platform and standard library, unlike std::*_distribution.
 std::uint64_t Mix(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -157,9 +157,14 @@ void ValidateAgainstWorld(const SweepSpec& spec, const Manifest& manifest) {
       size_t best_length = 0;
       for (size_t k = 0; k < manifest.keys.size(); ++k) {
         const std::string& key = manifest.keys[k];
-        const bool prefix = e.key_path().compare(0, key.size(), key) == 0 &&
-                            (e.key_path().size() == key.size() || e.key_path()[key.size()] == '.' ||
-                             e.key_path()[key.size()] == '[');
+        // The failing path lies inside the override (or the override inside it, as when
+        // `velocity[0]` creates a one-element list).
+        auto within = [](const std::string& inner, const std::string& outer) {
+          return inner.compare(0, outer.size(), outer) == 0 &&
+                 (inner.size() == outer.size() || inner[outer.size()] == '.' ||
+                  inner[outer.size()] == '[');
+        };
+        const bool prefix = within(e.key_path(), key) || within(key, e.key_path());
         if (prefix && key.size() >= best_length) {
           best = k;
           best_length = key.size();

@@ -9,7 +9,7 @@ namespace auvsim {
 
 // Wilson score interval of a binomial proportion `successes / trials` at 95 % (z = 1.959964):
 // unlike the normal approximation it stays inside [0, 1] and is honest at 0 or n successes.
-// Wilson, J. Amer. Statist. Assoc. 22 (1927) 209-212. trials > 0.
+// docs/references.md#wilson1927. trials > 0.
 std::pair<double, double> Wilson95(long successes, long trials);
 
 struct Quantiles {

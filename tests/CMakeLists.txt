@@ -86,6 +86,12 @@ add_test(NAME slurm/sweep_executor
 set_tests_properties(slurm/sweep_executor PROPERTIES LABELS slurm FIXTURES_REQUIRED slurm
   ENVIRONMENT "${auvsim_slurm_conf}" TIMEOUT 600)
 
+# A soak of the closed loop: 20 random worlds of bench/soak_random_worlds.yaml (the 200-run
+# version is a benchmark script) end complete or failed with a reason, never crashed or hung.
+add_test(NAME sweep/soak_random_worlds
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/soak_sweep_test.py $<TARGET_FILE:auvsim>)
+set_tests_properties(sweep/soak_random_worlds PROPERTIES LABELS soak TIMEOUT 900)
+
 # Pages are checked in a real browser (tests/support/check_page.py, headless Chromium): the
 # checker itself must catch each fault it claims to (one page load, a few seconds).
 add_test(NAME browser/check_page_catches_faults
