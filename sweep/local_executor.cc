@@ -149,6 +149,7 @@ ExecutionSummary RunSweepLocally(const SweepDir& dir, const LocalExecutorOptions
   const int jobs = std::max(1, options.jobs);
   std::optional<Clock::time_point> stop_at;
   bool forwarded = false;
+  bool changed = false;  // a run finished since the last progress line
 
   while (!queue.empty() || !running.empty()) {
     if (!stop_at && options.stop_requested && options.stop_requested->load()) {
@@ -180,6 +181,8 @@ ExecutionSummary RunSweepLocally(const SweepDir& dir, const LocalExecutorOptions
       running.push_back({pid, index, std::move(*lock)});
     }
 
+    if (changed) progress.Update(summary, running.size(), false);
+    changed = false;
     bool reaped = false;
     for (size_t k = 0; k < running.size();) {
       int status = 0;
@@ -199,9 +202,12 @@ ExecutionSummary RunSweepLocally(const SweepDir& dir, const LocalExecutorOptions
         ++summary.incomplete;
       }
       running.erase(running.begin() + static_cast<long>(k));  // releases the lock
-      progress.Update(summary, running.size(), false);
     }
-    if (!reaped) std::this_thread::sleep_for(kPollInterval);
+    if (reaped) {
+      changed = true;  // reported once the freed slots are refilled
+    } else {
+      std::this_thread::sleep_for(kPollInterval);
+    }
   }
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   progress.Update(summary, 0, true);
