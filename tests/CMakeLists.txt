@@ -37,6 +37,7 @@ auvsim_room_tests(control_tests
   DIRS control/gp control/gp_mpc control/models control/mpc control/obstacles
   LINK auvsim_control)
 auvsim_room_tests(render_tests DIRS render LINK auvsim_render auvsim_test_support)
+auvsim_room_tests(sweep_tests DIRS sweep LINK auvsim_sweep)
 auvsim_room_tests(app_tests DIRS app LINK auvsim_app)
 
 # Every shipped world runs headless; any unmet expectation (collision, goal, error bound) fails.
@@ -82,6 +83,25 @@ add_test(NAME browser/run_report_page
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/app/report_page_in_browser.py $<TARGET_FILE:auvsim>
           ${PROJECT_SOURCE_DIR}/worlds/default.yaml ${PROJECT_BINARY_DIR}/browser/run_report)
 set_tests_properties(browser/run_report_page PROPERTIES LABELS browser TIMEOUT 300)
+# The Slurm executor on a localhost cluster (scripts/slurm-local.sh, started by the fixture;
+# idempotent, so a cluster scripts/test.sh already brought up is reused).
+set(auvsim_slurm_conf "SLURM_CONF=$ENV{AUVSIM_SLURM_DIR}/slurm.conf")
+if(NOT DEFINED ENV{AUVSIM_SLURM_DIR})
+  set(auvsim_slurm_conf "SLURM_CONF=/tmp/auvsim-slurm/slurm.conf")
+endif()
+add_test(NAME slurm/up COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local.sh up)
+set_tests_properties(slurm/up PROPERTIES LABELS slurm FIXTURES_SETUP slurm TIMEOUT 120)
+add_test(NAME slurm/sweep_executor
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_slurm_test.py $<TARGET_FILE:auvsim>)
+set_tests_properties(slurm/sweep_executor PROPERTIES LABELS slurm FIXTURES_REQUIRED slurm
+  ENVIRONMENT "${auvsim_slurm_conf}" TIMEOUT 600)
+
+# A soak of the closed loop: 20 random worlds of bench/soak_random_worlds.yaml (the 200-run
+# version is a benchmark script) end complete or failed with a reason, never crashed or hung.
+add_test(NAME sweep/soak_random_worlds
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/soak_sweep_test.py $<TARGET_FILE:auvsim>)
+set_tests_properties(sweep/soak_random_worlds PROPERTIES LABELS soak TIMEOUT 900)
+
 
 # The Python API (python/): pytest under tests/python and the examples under examples/python,
 # with the module this build made. ctest passes only on exit 0, so pytest's exit 5 ("no tests
