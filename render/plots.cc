@@ -539,7 +539,15 @@ void DrawPath3d(const RunRecord& record, const World& world, const std::string& 
   plcol0(kInk);
   plw3d(scale * (xr.hi - xr.lo), scale * (yr.hi - yr.lo), scale * (hr.hi - hr.lo), xr.lo, xr.hi,
         yr.lo, yr.hi, hr.lo, hr.hi, 30.0, 35.0);
-  plbox3("bnstu", "x (m)", 0, 0, "bnstu", "y (m)", 0, 0, "bcdmstv", "-z (m)", 0, 0);
+  // At equal scale a shallow run gets a short vertical axis: about three labelled ticks per 0.9
+  // box units of height (at least one), at a 1-2-5 step, instead of PLplot's crowded default.
+  const double box_height = scale * (hr.hi - hr.lo);  // 1.6 when depth is the longest span
+  const double rough_step = (hr.hi - hr.lo) / std::max(1.0, 3.0 * box_height / 0.9);
+  const double decade = std::pow(10.0, std::floor(std::log10(rough_step)));
+  const double z_step = decade * (rough_step >= 5 * decade   ? 5.0
+                                  : rough_step >= 2 * decade ? 2.0
+                                                             : 1.0);
+  plbox3("bnstu", "x (m)", 0, 0, "bnstu", "y (m)", 0, 0, "bcdmstv", "-z (m)", z_step, 0);
   plmtex("t", 1.0, 0.5, 0.5, title.c_str());
   if (std::isfinite(seabed)) {  // the seabed as a grid at its depth
     const int lines = 10;
