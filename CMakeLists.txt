@@ -66,6 +66,16 @@ auvsim_pkg(assimp assimp)
 auvsim_pkg(yamlcpp yaml-cpp)
 auvsim_pkg(plplot plplot)
 
+# OMPL (route planner, control/planning). Its config file also lists Boost's unversioned .so
+# files (absent without the Boost -dev packages; libompl.so records them as its own
+# dependencies) and a TRIANGLE-NOTFOUND include dir, so only the ompl-1.5 folder and libompl
+# are taken.
+find_package(ompl 1.5 REQUIRED)
+find_library(AUVSIM_OMPL_LIBRARY NAMES ompl REQUIRED)
+add_library(auvsim::ompl INTERFACE IMPORTED GLOBAL)
+target_include_directories(auvsim::ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
+target_link_libraries(auvsim::ompl INTERFACE ${AUVSIM_OMPL_LIBRARY})
+
 add_subdirectory(engine)
 add_subdirectory(control)
 add_subdirectory(render)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "control/mpc/mpc_problem.h"
+#include "control/planning/route_follower.h"
 #include "engine/world/world.h"
 
 namespace auvsim {
@@ -26,12 +27,34 @@ Guidance::Guidance(const World& world, const MpcConfig& config)
     pitch_min_ = config.state_min[pitch_];
     pitch_max_ = config.state_max[pitch_];
   }
+  if (world.spec.mission.planner.kind != "none") {
+    const int r = model_.StateIndex("r");
+    const double yaw_rate_bound =
+        r >= 0 ? std::min(std::abs(config.state_min[r]), std::abs(config.state_max[r])) : kInf;
+    route_ = std::make_unique<RouteFollower>(world, position_.size() > 2, yaw_rate_bound);
+  }
+}
+
+Guidance::~Guidance() = default;
+
+void Guidance::Update(const ControlRequest& request, double yaw, ControlResult* result) {
+  if (route_) route_->Update(request, yaw, result);
+}
+
+void Guidance::ReportMetrics(std::map<std::string, std::map<std::string, double>>* metrics) const {
+  if (route_) route_->ReportMetrics(metrics);
+}
+
+std::vector<std::string> Guidance::DrainLog() {
+  return route_ ? route_->DrainLog() : std::vector<std::string>{};
 }
 
 std::vector<Eigen::VectorXd> Guidance::ReferenceStates(double t, const VehicleState& s,
                                                        double yaw) const {
   const Reference& ref = world_.reference;
   const bool tracking = ref.active();
+  const bool routed = route_ && !route_->route().empty();
+  const double speed = std::max(s.nu[0], kMinRouteSpeed);
   std::vector<Eigen::VectorXd> x_ref(horizon_ + 1, Eigen::VectorXd::Zero(model_.states()));
   double heading = yaw;
   for (int k = 0; k <= horizon_; ++k) {
@@ -44,8 +67,9 @@ std::vector<Eigen::VectorXd> Guidance::ReferenceStates(double t, const VehicleSt
       vel = ref.Velocity(tk);
       heading = UnwrapAngle(ref.Heading(tk), heading);
     } else if (world_.spec.mission.goal) {
-      // Line of sight from the vehicle now to the goal: heading and (3-D) pitch.
-      pos = world_.spec.mission.goal->position;
+      // Line of sight from the vehicle now to the goal, or to the route point of this stage:
+      // heading and (3-D) pitch.
+      pos = routed ? route_->Target(k * period_ * speed) : world_.spec.mission.goal->position;
       const Vec3 d = pos - s.position;
       const double horizontal = std::hypot(d.x(), d.y());
       if (horizontal > 1e-6) heading = UnwrapAngle(std::atan2(d.y(), d.x()), yaw);

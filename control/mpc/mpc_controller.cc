@@ -22,8 +22,9 @@ class MpcController final : public Controller {
   ControlResult Compute(const ControlRequest& request) override;
   void ReportMetrics(std::map<std::string, std::map<std::string, double>>* metrics) const override;
   std::vector<std::string> DrainLog() override {
-    std::vector<std::string> out;
-    out.swap(log_);
+    std::vector<std::string> out = guidance_.DrainLog();
+    out.insert(out.end(), log_.begin(), log_.end());
+    log_.clear();
     return out;
   }
 
@@ -119,8 +120,16 @@ ControlResult MpcController::Compute(const ControlRequest& request) {
   } else {
     par.u_prev = request.applied.head(nu);
   }
-  par.x_ref = guidance_.ReferenceStates(request.t, s, *yaw_);
   ControlResult result;
+  guidance_.Update(request, *yaw_, &result);
+  if (!result.abort_mission.empty()) {
+    // Nothing to follow: stop (the least input the bounds allow) instead of driving on.
+    last_input_ = Eigen::VectorXd::Zero(nu).cwiseMax(config_.input_min).cwiseMin(config_.input_max);
+    result.command = command_.Command(last_input_, s);
+    result.model_input = last_input_;
+    return result;
+  }
+  par.x_ref = guidance_.ReferenceStates(request.t, s, *yaw_);
   FillObstacles(request, &par, &result.constraints);
 
   Eigen::VectorXd input;
@@ -194,6 +203,7 @@ void MpcController::ReportMetrics(
   m["max_slack"] = max_slack_;
   m["inexact"] = inexact_;
   if (extension_.obstacle_growth) m["tightening_max_m"] = max_tightening_;
+  guidance_.ReportMetrics(metrics);
 }
 
 }  // namespace

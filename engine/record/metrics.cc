@@ -76,6 +76,7 @@ std::string MetricsToJson(const RunMetrics& m) {
     j[group] = g;
   }
   if (m.fault_time_s) j["fault"] = Json{{"t", *m.fault_time_s}, {"what", m.fault}};
+  if (!m.abort_reason.empty()) j["aborted"] = Json{{"t", m.sim_time_s}, {"reason", m.abort_reason}};
   Json expectations = Json::object();
   for (const ExpectationResult& e : m.expectations) {
     expectations[e.name] =

@@ -2,7 +2,8 @@
 // The figures of one run, written to metrics.json. Key names are part of the interface
 // (later tools and CI read them): world, controller, seed, sim_time_s, steps, wall_time_s,
 // real_time_factor, collisions, min_clearance_m, goal_reached, final_goal_distance_m,
-// tracking_error_m {mean, max, window_start_s}, expectations {...}; controllers add theirs.
+// tracking_error_m {mean, max, window_start_s}, aborted {t, reason}, expectations {...};
+// controllers add theirs.
 
 #include <map>
 #include <optional>
@@ -31,7 +32,7 @@ struct RunMetrics {
   std::string controller;
   unsigned seed = 0;
   bool completed = false;
-  std::string stop_reason;  // "duration", "goal", "interrupted", "fault"
+  std::string stop_reason;  // "duration", "goal", "interrupted", "fault", "aborted"
   double sim_time_s = 0.0;
   long steps = 0;  // physics substeps
   long control_steps = 0;
@@ -49,6 +50,7 @@ struct RunMetrics {
   double tracking_window_start_s = 0.0;
   std::optional<double> fault_time_s;
   std::string fault;
+  std::string abort_reason;  // why the controller gave up the mission (stop_reason "aborted")
   // Controller figures, e.g. {"mpc": {"solves": 100, "solve_ms.median": 3.1}}.
   std::map<std::string, std::map<std::string, double>> controller_metrics;
   std::vector<ExpectationResult> expectations;

@@ -159,14 +159,17 @@ TrajectoryRecord ReadTrajectory(const std::filesystem::path& file) {
   return record;
 }
 
-std::vector<PlanStep> ReadPlan(const std::filesystem::path& file) {
+namespace {
+
+// Rows grouped by equal t, ordered within a group by the integer column `order`.
+std::vector<PlanStep> ReadPointBlocks(const std::filesystem::path& file, const char* order) {
   const CsvTable table = CsvTable::Read(file);
   const std::vector<double>& t = table.Numbers("t");
   CheckNonDecreasing(table, t);
   std::vector<PlanStep> plan;
   std::vector<std::pair<int, Vec3>> stages;
   for (int row = 0; row < table.rows(); ++row) {
-    stages.emplace_back(IntegerAt(table, "stage", row), Row3(table, "x", "y", "z", row));
+    stages.emplace_back(IntegerAt(table, order, row), Row3(table, "x", "y", "z", row));
     if (row + 1 < table.rows() && t[row + 1] == t[row]) continue;
     std::stable_sort(stages.begin(), stages.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -176,6 +179,16 @@ std::vector<PlanStep> ReadPlan(const std::filesystem::path& file) {
     stages.clear();
   }
   return plan;
+}
+
+}  // namespace
+
+std::vector<PlanStep> ReadPlan(const std::filesystem::path& file) {
+  return ReadPointBlocks(file, "stage");
+}
+
+std::vector<PlanStep> ReadRoutes(const std::filesystem::path& file) {
+  return ReadPointBlocks(file, "index");
 }
 
 std::vector<ConstraintStep> ReadConstraints(const std::filesystem::path& file) {
@@ -226,6 +239,9 @@ RunRecord ReadRunRecord(const std::filesystem::path& run_directory) {
   }
   if (const auto o = run_directory / run_schema::kObstaclesFile; std::filesystem::exists(o)) {
     record.obstacle_tracks = ReadObstacleTracks(o);
+  }
+  if (const auto r = run_directory / run_schema::kRouteFile; std::filesystem::exists(r)) {
+    record.routes = ReadRoutes(r);
   }
   return record;
 }

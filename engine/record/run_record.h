@@ -63,6 +63,9 @@ struct RunRecord {
   std::vector<PlanStep> plan;                    // empty when plan.csv is absent
   std::vector<ConstraintStep> constraints;       // empty when constraints.csv is absent
   std::map<int, ObstacleTrack> obstacle_tracks;  // by obstacle index; only moving obstacles
+  // route.csv: each planned route (points in route order) at the time it was planned; empty
+  // when the run had no planner.
+  std::vector<PlanStep> routes;
 
   // The last control step at or before `time`, or null.
   const PlanStep* PlanAt(double time) const;
@@ -71,7 +74,7 @@ struct RunRecord {
   Vec3 ObstaclePositionAt(int id, double time, const Vec3& fallback) const;
 };
 
-// Reads trajectory.csv (required) and the optional plan/constraints/obstacles files. Throws
+// Reads trajectory.csv (required) and the optional plan/constraints/obstacles/route files. Throws
 // CsvError with file:line for malformed files.
 RunRecord ReadRunRecord(const std::filesystem::path& run_directory);
 
@@ -80,5 +83,6 @@ TrajectoryRecord ReadTrajectory(const std::filesystem::path& file);
 std::vector<PlanStep> ReadPlan(const std::filesystem::path& file);
 std::vector<ConstraintStep> ReadConstraints(const std::filesystem::path& file);
 std::map<int, ObstacleTrack> ReadObstacleTracks(const std::filesystem::path& file);
+std::vector<PlanStep> ReadRoutes(const std::filesystem::path& file);
 
 }  // namespace auvsim

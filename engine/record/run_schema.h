@@ -17,6 +17,9 @@
 //                   control step, inflated as imposed; shape is "ellipsoid" or "cylinder"
 //                   (az = half height).
 //  obstacles.csv    t,obstacle,x,y,z: obstacle positions, only when some obstacle moves.
+//  route.csv        t,index,x,y,z,psi: the planner's route (mission.planner), one block of rows
+//                   per (re)plan at the time t it was planned, poses in route order (index 0 =
+//                   where it starts), psi the route's heading. Only when a route was planned.
 //  metrics.json     the run's figures (engine/record/metrics.h).
 //  world.resolved.yaml  the world after every override and default.
 //  run.log          what happened, line by line.
@@ -31,6 +34,7 @@ inline constexpr std::string_view kTrajectoryFile = "trajectory.csv";
 inline constexpr std::string_view kPlanFile = "plan.csv";
 inline constexpr std::string_view kConstraintsFile = "constraints.csv";
 inline constexpr std::string_view kObstaclesFile = "obstacles.csv";
+inline constexpr std::string_view kRouteFile = "route.csv";
 inline constexpr std::string_view kMetricsFile = "metrics.json";
 inline constexpr std::string_view kResolvedWorldFile = "world.resolved.yaml";
 inline constexpr std::string_view kLogFile = "run.log";
@@ -49,6 +53,8 @@ inline constexpr std::array<std::string_view, 3> kReferenceColumns = {"ref_x", "
 inline constexpr std::array<std::string_view, 5> kPlanColumns = {"t", "stage", "x", "y", "z"};
 inline constexpr std::array<std::string_view, 9> kConstraintColumns = {
     "t", "obstacle", "shape", "cx", "cy", "cz", "ax", "ay", "az"};
+inline constexpr std::array<std::string_view, 6> kRouteColumns = {"t", "index", "x",
+                                                                  "y", "z", "psi"};
 inline constexpr std::array<std::string_view, 5> kObstacleColumns = {"t", "obstacle", "x", "y",
                                                                      "z"};
 

@@ -27,6 +27,12 @@ struct ActiveConstraint {
   Vec3 radii = Vec3::Ones();
 };
 
+// One pose of a route a controller planned (NED CB position, heading).
+struct RouteWaypoint {
+  Vec3 position = Vec3::Zero();
+  double heading = 0.0;
+};
+
 struct ControlRequest {
   double t = 0.0;
   VehicleState measured;    // with measurement noise
@@ -40,6 +46,12 @@ struct ControlResult {
   bool solve_failed = false;              // MPC: no solution; `command` is the fallback
   std::vector<Vec3> predicted_positions;  // stage 0..p, empty for open loop
   std::vector<ActiveConstraint> constraints;
+  // Non-empty when the controller (re)planned its route this step: the new route (route.csv).
+  std::vector<RouteWaypoint> route;
+  // Non-empty: the controller gives up the mission (e.g. no route to the goal) and says why; the
+  // run ends now, before `command` is applied, with stop_reason "aborted" (the vehicle is
+  // stopped where it is: nothing drives it on).
+  std::string abort_mission;
 };
 
 class Controller {

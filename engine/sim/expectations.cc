@@ -85,7 +85,18 @@ std::vector<ExpectationResult> EvaluateExpectations(const ExpectSpec& expect, co
     results.push_back({StateName(i, e), "in [" + Format(e.min) + ", " + Format(e.max) + "]", actual,
                        std::isfinite(actual) && actual >= e.min && actual <= e.max});
   }
-  if (!m.completed) {
+  const bool aborted = m.stop_reason == "aborted";
+  if (expect.mission_aborted || aborted) {
+    const bool expected = expect.mission_aborted.value_or(false);
+    results.push_back({"mission_aborted", expected ? "true" : "false", aborted ? 1.0 : 0.0,
+                       aborted == expected});
+  }
+  if (expect.min_collisions) {
+    results.push_back({"min_collisions", ">= " + std::to_string(*expect.min_collisions),
+                       static_cast<double>(m.collisions), m.collisions >= *expect.min_collisions});
+  }
+  // A run the world expects to be aborted is complete when it is.
+  if (!m.completed && !(aborted && expect.mission_aborted.value_or(false))) {
     results.push_back({"completed", "true", 0.0, false});
   }
   return results;

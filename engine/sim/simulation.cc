@@ -84,6 +84,8 @@ void Simulation::Reset(SimulationSeeds seeds) {
   obstacles_csv_.clear();
   plan_csv_ = CsvHeader(run_schema::kPlanColumns);
   constraints_csv_ = CsvHeader(run_schema::kConstraintColumns);
+  route_csv_ = CsvHeader(run_schema::kRouteColumns);
+  routed_ = false;
   planned_ = false;
   if (moving_obstacles()) obstacles_csv_ = CsvHeader(run_schema::kObstacleColumns);
   pending_inputs_row_.reset();
@@ -152,6 +154,7 @@ void Simulation::Step() {
   ControlResult result;
   try {
     result = controller_->Compute(request_);
+    RecordRoute(result.route);
     for (const std::string& line : controller_->DrainLog()) LogLine(line);
     if (result.command.size() != num_inputs() || !result.command.allFinite()) {
       throw std::runtime_error("controller returned a non-finite or wrongly sized command");
@@ -160,7 +163,11 @@ void Simulation::Step() {
     Fault(std::string("internal failure: ") + e.what());
     return;
   }
-  Advance(result.command, &result);
+  if (!result.abort_mission.empty()) {
+    Abort(result.abort_mission);
+  } else {
+    Advance(result.command, &result);
+  }
   last_result_ = std::move(result);
 }
 
@@ -246,6 +253,18 @@ void Simulation::Interrupt() {
   LogLine("interrupted: stopping with the files written so far");
 }
 
+// A route planned now (it is recorded even when the controller then aborts).
+void Simulation::RecordRoute(const std::vector<RouteWaypoint>& route) {
+  if (!options_.record || route.empty()) return;
+  routed_ = true;
+  for (size_t i = 0; i < route.size(); ++i) {
+    const RouteWaypoint& w = route[i];
+    const double row[] = {time(),         static_cast<double>(i), w.position.x(),
+                          w.position.y(), w.position.z(),         w.heading};
+    AppendCsvRow(&route_csv_, row, 6);
+  }
+}
+
 // A trajectory row at `t` (the state now); its inputs are the ones the next substep applies.
 void Simulation::Record(double t) {
   const Loop& loop = *loop_;
@@ -311,6 +330,13 @@ bool Simulation::GoalCheck(double t) {
     return true;
   }
   return false;
+}
+
+void Simulation::Abort(const std::string& reason) {
+  metrics_.stop_reason = "aborted";
+  metrics_.abort_reason = reason;
+  done_ = true;
+  LogLine("mission aborted: " + reason);
 }
 
 void Simulation::Fault(const std::string& what) {

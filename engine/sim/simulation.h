@@ -108,6 +108,9 @@ class Simulation {
   const std::string& plan_csv() const { return plan_csv_; }
   const std::string& constraints_csv() const { return constraints_csv_; }
   const std::string& obstacles_csv() const { return obstacles_csv_; }
+  // route.csv: every route the controller planned; routed() when there is one.
+  const std::string& route_csv() const { return route_csv_; }
+  bool routed() const { return routed_; }
   // plan.csv and constraints.csv belong to the run: a closed-loop controller.kind, or plans were
   // handed in.
   bool closed_loop() const;
@@ -124,6 +127,8 @@ class Simulation {
   void TrackingSample(double t);
   bool GoalCheck(double t);
   void LogLine(const std::string& text);
+  void Abort(const std::string& reason);
+  void RecordRoute(const std::vector<RouteWaypoint>& route);  // the controller gave up the mission
 
   const World& world_;
   std::unique_ptr<Controller> controller_;
@@ -134,7 +139,8 @@ class Simulation {
   ControlResult last_result_;
   double clearance_ = 0.0;
   TrajectoryTable trajectory_;
-  std::string plan_csv_, constraints_csv_, obstacles_csv_;
+  std::string plan_csv_, constraints_csv_, obstacles_csv_, route_csv_;
+  bool routed_ = false;
   std::optional<size_t> pending_inputs_row_;  // row whose inputs the next substep decides
   std::vector<double> row_;                   // Record's buffer, reused row after row
   RunMetrics metrics_;

@@ -76,10 +76,35 @@ class Validator {
                                                 FormatDouble(m.duration) + " s), got " +
                                                 FormatDouble(m.tracking_window_start));
     }
+    if (m.planner.kind != "none") CheckPlanner();
     if (m.reference.kind == "waypoints" && m.reference.points.size() < 2) {
       Fail("mission.reference.points",
            "expected at least 2 points for a waypoints reference, got " +
                std::to_string(m.reference.points.size()));
+    }
+  }
+
+  // A route needs a goal to go to, an MPC to follow it and no reference trajectory in its way.
+  void CheckPlanner() const {
+    const MissionSpec& m = spec_.mission;
+    // Appended piecewise: `"'" + std::string` trips the GCC 12 -Wrestrict false positive.
+    std::string kind = "'";
+    kind += m.planner.kind + "'";
+    if (!m.goal) {
+      Fail("mission.planner.kind",
+           "expected mission.goal to plan a route to with planner " + kind + ", got no goal");
+    }
+    if (m.reference.kind != "none") {
+      Fail("mission.planner.kind", "expected planner 'none' with a mission.reference (" +
+                                       m.reference.kind + "), got " + kind);
+    }
+    const std::string& controller = spec_.controller.kind;
+    if (controller != "mpc" && controller != "gp_mpc") {
+      Fail("mission.planner.kind", "expected controller.kind mpc or gp_mpc to follow the route of " +
+                                       kind + ", got '" + controller + "'");
+    }
+    if (m.planner.seed == 0) {
+      Fail("mission.planner.seed", "expected a seed >= 1 (0 asks OMPL for a random one), got 0");
     }
   }
 

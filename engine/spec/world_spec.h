@@ -283,9 +283,59 @@ struct ReferenceSpec {
   }
 };
 
+// mission.planner: a route from the start to the goal around the static obstacles and the
+// seabed (control/planning/route_planner.h), which the MPC's guidance then follows. "none" keeps
+// the line of sight to the goal. The budget that ends the search is the number of planner
+// iterations (`iterations`: deterministic for a seed); `time_budget` is only a wall-clock safety
+// cap, and a search it cuts short is reported as such.
+struct PlannerReplanSpec {
+  double off_route = 3.0;  // m: the CB farther than this from the route replans; 0 = never
+  // A moving obstacle whose hull clearance to the route ahead (within `ahead` m) is below the
+  // planner's margin replans with it frozen where it is; checked every `every` control steps.
+  double ahead = 15.0;
+  int every = 10;
+  double min_interval = 2.0;  // s between two replans
+  int max_replans = 10;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("off_route", &off_route, check::NonNegative{});
+    a->Visit("ahead", &ahead, check::NonNegative{});
+    a->Visit("every", &every, check::InRange{1, 100000});
+    a->Visit("min_interval", &min_interval, check::NonNegative{});
+    a->Visit("max_replans", &max_replans, check::InRange{0, 1000});
+  }
+};
+
+struct PlannerSpec {
+  std::string kind = "none";
+  int iterations = 1500;         // planner iterations (RRT*: samples; BIT*: batches x 100)
+  double time_budget = 2.0;      // s, wall-clock safety cap on one search
+  double clearance_margin = 0.5; // m, hull clearance every route pose keeps
+  unsigned seed = 1;             // ompl::RNG seed
+  double max_climb_angle = 0.35; // rad, bound on the route's climb/dive (3-D models)
+  double lookahead = 4.0;        // m, how far along the route ahead of the vehicle guidance aims
+  double bounds_margin = 20.0;   // m, sampling box = start/goal box grown by this
+  PlannerReplanSpec replan;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("kind", &kind, check::OneOf{"none", "rrt_star", "bit_star", "prm_star"});
+    a->Visit("iterations", &iterations, check::InRange{1, 10000000});
+    a->Visit("time_budget", &time_budget, check::Positive{});
+    a->Visit("clearance_margin", &clearance_margin, check::Positive{});
+    a->Visit("seed", &seed);
+    a->Visit("max_climb_angle", &max_climb_angle, check::InRange{0.0, 1.2});
+    a->Visit("lookahead", &lookahead, check::Positive{});
+    a->Visit("bounds_margin", &bounds_margin, check::NonNegative{});
+    a->Visit("replan", &replan);
+  }
+};
+
 struct MissionSpec {
   double duration = 60.0;  // s
   std::optional<GoalSpec> goal;
+  PlannerSpec planner;
   ReferenceSpec reference;
   double tracking_window_start = 0.0;  // s; tracking error averaged from here on
   bool stop_at_goal = true;            // end the run when the goal is reached
@@ -294,6 +344,7 @@ struct MissionSpec {
   void Serialize(Archive* a) {
     a->Visit("duration", &duration, check::Positive{});
     a->Visit("goal", &goal);
+    a->Visit("planner", &planner);
     a->Visit("reference", &reference);
     a->Visit("tracking_window_start", &tracking_window_start, check::NonNegative{});
     a->Visit("stop_at_goal", &stop_at_goal);
@@ -502,6 +553,10 @@ struct ExpectSpec {
   std::optional<double> max_tracking_error_m;  // bound on the windowed mean
   std::optional<double> min_clearance_m;       // lower bound
   std::optional<int> max_mpc_failures;
+  // At least this many contact events (a world showing the collision a planner avoids).
+  std::optional<int> min_collisions;
+  // The controller gave up the mission (e.g. no route): absent = it must not.
+  std::optional<bool> mission_aborted;
   std::vector<StateExpectationSpec> states;
 
   template <class Archive>
@@ -511,6 +566,8 @@ struct ExpectSpec {
     a->Visit("max_tracking_error_m", &max_tracking_error_m, check::Positive{});
     a->Visit("min_clearance_m", &min_clearance_m);
     a->Visit("max_mpc_failures", &max_mpc_failures, check::NonNegative{});
+    a->Visit("min_collisions", &min_collisions, check::InRange{1, 1000000});
+    a->Visit("mission_aborted", &mission_aborted);
     a->Visit("states", &states);
   }
 };

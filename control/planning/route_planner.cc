@@ -1,0 +1,354 @@
+#include "control/planning/route_planner.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "engine/spec/scalar_parse.h"
+#include "engine/world/obstacle_motion.h"
+
+namespace auvsim {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+struct Pose {
+  double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
+};
+
+// States are Dubins (SE(2)) x R (z), components 0 and 1 of a compound state.
+Pose Decode(const ob::State* state) {
+  const auto* compound = state->as<ob::CompoundState>();
+  const auto* se2 = compound->as<ob::SE2StateSpace::StateType>(0);
+  return {se2->getX(), se2->getY(), compound->as<ob::RealVectorStateSpace::StateType>(1)->values[0],
+          se2->getYaw()};
+}
+
+void Encode(const Pose& p, ob::State* state) {
+  auto* compound = state->as<ob::CompoundState>();
+  auto* se2 = compound->as<ob::SE2StateSpace::StateType>(0);
+  se2->setXY(p.x, p.y);
+  se2->setYaw(p.yaw);
+  compound->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = p.z;
+}
+
+std::string Vector(const Vec3& v) {
+  std::string out = "[";
+  out += FormatDouble(v.x()) + ", " + FormatDouble(v.y()) + ", " + FormatDouble(v.z()) + "]";
+  return out;
+}
+
+std::string NameOf(const ClearanceSample& c) {
+  if (c.obstacle == ClearanceSample::kSeabed) return "the seabed";
+  if (c.obstacle == ClearanceSample::kNothing) return "nothing";
+  return "obstacles[" + std::to_string(c.obstacle) + "]";
+}
+
+// Conservative advancement along the Dubins x linear-z motion (route_planner.h).
+class ConservativeMotionValidator : public ob::MotionValidator {
+ public:
+  using ClearanceFn = std::function<double(const Pose&)>;
+  ConservativeMotionValidator(const ob::SpaceInformationPtr& si, ClearanceFn clearance,
+                              double margin, double radius, double reach, double max_slope)
+      : ob::MotionValidator(si),
+        clearance_(std::move(clearance)),
+        margin_(margin),
+        radius_(radius),
+        reach_(reach),
+        max_slope_(max_slope) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    return Check(s1, s2, nullptr);
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    return Check(s1, s2, &last_valid);
+  }
+
+ private:
+  bool Check(const ob::State* s1, const ob::State* s2,
+             std::pair<ob::State*, double>* last_valid) const {
+    const auto* space = si_->getStateSpace()->as<ob::CompoundStateSpace>();
+    const auto* dubins = space->getSubspace(0)->as<ob::DubinsStateSpace>();
+    const ob::State* a = s1->as<ob::CompoundState>()->components[0];
+    const ob::State* b = s2->as<ob::CompoundState>()->components[0];
+    ob::DubinsStateSpace::DubinsPath path = dubins->dubins(a, b);
+    const double horizontal = path.length() * radius_;
+    const double z1 = Decode(s1).z, z2 = Decode(s2).z;
+    const double dz = std::abs(z2 - z1);
+    double t_valid = 0.0;
+    auto fail = [&] {
+      if (last_valid != nullptr) {
+        if (last_valid->first != nullptr) si_->getStateSpace()->interpolate(s1, s2, t_valid, last_valid->first);
+        last_valid->second = t_valid;
+      }
+      return false;
+    };
+    if (dz > max_slope_ * horizontal + 1e-9) return fail();
+    const double slope = horizontal > 0.0 ? dz / horizontal : 0.0;
+    const double total = horizontal * (std::sqrt(1.0 + slope * slope) + reach_ / radius_);
+    ob::State* state = si_->allocState();
+    ob::State* se2 = state->as<ob::CompoundState>()->components[0];
+    double t = 0.0;
+    bool valid = true;
+    while (true) {
+      bool first = false;
+      dubins->interpolate(a, b, t, first, path, se2);
+      state->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0] =
+          z1 + t * (z2 - z1);
+      const double c = clearance_(Decode(state));
+      if (!(c >= margin_ + RoutePlanner::kStepFloor)) {
+        valid = false;
+        break;
+      }
+      t_valid = t;
+      if (t >= 1.0 || total <= 0.0) break;
+      t = std::min(1.0, t + (c - margin_) / total);
+    }
+    si_->freeState(state);
+    if (!valid) return fail();
+    return true;
+  }
+
+  ClearanceFn clearance_;
+  double margin_, radius_, reach_, max_slope_;
+};
+
+// The goal: any heading at the goal position (depth only in 3-D), within the goal tolerance.
+class PositionGoal : public ob::GoalSampleableRegion {
+ public:
+  PositionGoal(const ob::SpaceInformationPtr& si, const Vec3& goal, double route_z, bool three_d,
+               double tolerance)
+      : ob::GoalSampleableRegion(si), goal_(goal), route_z_(route_z), three_d_(three_d) {
+    setThreshold(tolerance);
+  }
+  double distanceGoal(const ob::State* state) const override {
+    const Pose p = Decode(state);
+    return std::sqrt(std::pow(p.x - goal_.x(), 2) + std::pow(p.y - goal_.y(), 2) +
+                     (three_d_ ? std::pow(p.z - goal_.z(), 2) : 0.0));
+  }
+  void sampleGoal(ob::State* state) const override {
+    Encode({goal_.x(), goal_.y(), three_d_ ? goal_.z() : route_z_, rng_.uniformReal(-M_PI, M_PI)},
+           state);
+  }
+  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned>::max(); }
+
+ private:
+  Vec3 goal_;
+  double route_z_;
+  bool three_d_;
+  mutable ompl::RNG rng_;
+};
+
+}  // namespace
+
+RoutePlanner::RoutePlanner(const World& world, double turning_radius, bool three_d)
+    : world_(world),
+      spec_(world.spec.mission.planner),
+      radius_(turning_radius),
+      three_d_(three_d),
+      clearance_(world) {
+  // OMPL informs on every solve; the run log carries what matters.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+}
+
+RoutePlanner::~RoutePlanner() = default;
+
+ObstacleStates RoutePlanner::StaticObstacles(const World& world) {
+  ObstacleStates out;
+  const ObstacleMotion motion(world.spec);
+  for (const ObstacleState& s : motion.states()) {
+    if (s.motion_velocity.isZero()) out.push_back(s);
+  }
+  return out;
+}
+
+double RoutePlanner::Clearance(const Vec3& position, double heading,
+                               const ObstacleStates& obstacles) const {
+  VehicleState s;
+  s.position = position;
+  s.euler = Vec3(0.0, 0.0, heading);
+  return clearance_.Measure(s, obstacles).clearance;
+}
+
+double RoutePlanner::DisplacementRate(double slope) const {
+  return std::sqrt(1.0 + slope * slope) + clearance_.HullReach() / radius_;
+}
+
+PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& goal,
+                               const ObstacleStates& obstacles) const {
+  const auto started = std::chrono::steady_clock::now();
+  PlanOutcome out;
+  const double margin = spec_.clearance_margin;
+  const double route_z = start.z();
+  const Vec3 target(goal.x(), goal.y(), three_d_ ? goal.z() : route_z);
+  out.straight_line_m = (target - start).norm();
+  const double tolerance = world_.spec.mission.goal ? world_.spec.mission.goal->tolerance : 1.0;
+  auto elapsed_ms = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+        .count();
+  };
+  auto describe = [&](const Vec3& p, double yaw) {
+    VehicleState s;
+    s.position = p;
+    s.euler = Vec3(0.0, 0.0, yaw);
+    const ClearanceSample c = clearance_.Measure(s, obstacles);
+    return "hull clearance " + FormatDouble(c.clearance) + " m to " + NameOf(c);
+  };
+  const std::string margin_text = "clearance margin " + FormatDouble(margin) + " m";
+
+  // Poses the search cannot start from or end at: say so instead of searching.
+  if (Clearance(start, heading, obstacles) < margin + kStepFloor) {
+    out.reason = "the start pose " + Vector(start) + " is inside the " + margin_text + " (" +
+                 describe(start, heading) + ")";
+    out.planning_ms = elapsed_ms();
+    return out;
+  }
+  bool goal_reachable = false;
+  for (int k = 0; k < 16 && !goal_reachable; ++k) {
+    goal_reachable = Clearance(target, k * M_PI / 8, obstacles) >= margin + kStepFloor;
+  }
+  if (!goal_reachable) {
+    out.reason = "the goal " + Vector(target) + " is inside the " + margin_text +
+                 " at every heading (" + describe(target, 0.0) + ")";
+    out.planning_ms = elapsed_ms();
+    return out;
+  }
+
+  ompl::RNG::setSeed(spec_.seed);
+  auto dubins = std::make_shared<ob::DubinsStateSpace>(radius_);
+  ob::RealVectorBounds xy(2);
+  xy.setLow(0, std::min(start.x(), target.x()) - spec_.bounds_margin);
+  xy.setHigh(0, std::max(start.x(), target.x()) + spec_.bounds_margin);
+  xy.setLow(1, std::min(start.y(), target.y()) - spec_.bounds_margin);
+  xy.setHigh(1, std::max(start.y(), target.y()) + spec_.bounds_margin);
+  dubins->setBounds(xy);
+  auto depth = std::make_shared<ob::RealVectorStateSpace>(1);
+  if (three_d_) {
+    const double seabed = world_.spec.environment.seabed_depth;
+    const double low = std::max(0.0, std::min(start.z(), target.z()) - spec_.bounds_margin);
+    double high = std::max(start.z(), target.z()) + spec_.bounds_margin;
+    if (std::isfinite(seabed)) high = std::min(high, seabed);
+    depth->setBounds(low, std::max(high, low + 1e-3));
+  } else {
+    // The horizontal model holds the start depth: a degenerate depth interval.
+    depth->setBounds(route_z - 1e-9, route_z + 1e-9);
+  }
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  space->addSubspace(dubins, 1.0);
+  space->addSubspace(depth, 1.0);
+  space->lock();
+
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  auto pose_clearance = [this, &obstacles](const Pose& p) {
+    return Clearance(Vec3(p.x, p.y, p.z), p.yaw, obstacles);
+  };
+  si->setStateValidityChecker([pose_clearance, margin](const ob::State* s) {
+    return pose_clearance(Decode(s)) >= margin + kStepFloor;
+  });
+  const double max_slope = three_d_ ? std::tan(spec_.max_climb_angle) : kInf;
+  si->setMotionValidator(std::make_shared<ConservativeMotionValidator>(
+      si, pose_clearance, margin, radius_, clearance_.HullReach(), max_slope));
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start_state(space);
+  Encode({start.x(), start.y(), route_z, heading}, start_state.get());
+  pdef->addStartState(start_state);
+  pdef->setGoal(std::make_shared<PositionGoal>(si, goal, route_z, three_d_, tolerance));
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  ob::PlannerPtr planner;
+  if (spec_.kind == "bit_star") {
+    planner = std::make_shared<og::BITstar>(si);
+  } else if (spec_.kind == "prm_star") {
+    planner = std::make_shared<og::LazyPRMstar>(si);
+  } else {
+    planner = std::make_shared<og::RRTstar>(si);
+  }
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+
+  const long budget = spec_.iterations;
+  const auto deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(spec_.time_budget));
+  long count = 0;
+  bool capped = false;
+  const ob::PlannerTerminationCondition ptc([&] {
+    if (count >= budget) return true;
+    ++count;
+    if (std::chrono::steady_clock::now() > deadline) capped = true;
+    return capped;
+  });
+  const ob::PlannerStatus status = planner->solve(ptc);
+  out.iterations = count;
+  out.time_capped = capped;
+
+  const std::string search = FormatDouble(static_cast<double>(count)) + " iterations of " +
+                             spec_.kind + " (" + margin_text + ", turning radius " +
+                             FormatDouble(radius_) + " m" + (capped ? ", cut short by the " +
+                             FormatDouble(spec_.time_budget) + " s time cap" : std::string()) + ")";
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
+    std::ostringstream reason;
+    reason << "no collision-free route from " << Vector(start) << " to " << Vector(target)
+           << " in " << search;
+    if (pdef->hasApproximateSolution()) {
+      reason << "; the search came no closer than " << FormatDouble(pdef->getSolutionDifference())
+             << " m to the goal";
+    }
+    out.reason = reason.str();
+    out.planning_ms = elapsed_ms();
+    return out;
+  }
+
+  og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+  og::PathSimplifier simplifier(si, pdef->getGoal());
+  simplifier.reduceVertices(path);
+  simplifier.shortcutPath(path);
+  simplifier.smoothBSpline(path, 3);
+  const auto count_poses =
+      static_cast<unsigned>(std::ceil(path.length() / kRouteSpacing)) + 1;
+  path.interpolate(std::max(2u, count_poses));
+
+  std::vector<RoutePose> poses;
+  poses.reserve(path.getStateCount() + 1);
+  for (const ob::State* s : path.getStates()) {
+    const Pose p = Decode(s);
+    poses.push_back({Vec3(p.x, p.y, p.z), p.yaw});
+  }
+  // The goal region ends the path within the tolerance: finish at the goal itself.
+  const Vec3 end = poses.back().position;
+  if ((target - end).norm() > 1e-9) {
+    const Vec3 d = target - end;
+    poses.push_back({target, std::hypot(d.x(), d.y()) > 1e-9 ? std::atan2(d.y(), d.x())
+                                                             : poses.back().heading});
+  }
+  for (const RoutePose& p : poses) {
+    out.route_min_clearance_m =
+        std::min(out.route_min_clearance_m, Clearance(p.position, p.heading, obstacles));
+  }
+  out.route = Route(std::move(poses));
+  out.found = true;
+  out.planning_ms = elapsed_ms();
+  return out;
+}
+
+}  // namespace auvsim

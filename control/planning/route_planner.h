@@ -1,0 +1,88 @@
+#pragma once
+// The route planner (mission.planner, engine/spec/world_spec.h's PlannerSpec) on OMPL: a route
+// from the vehicle's pose to the goal that the vehicle can follow and that keeps its hull
+// `clearance_margin` away from the obstacles it plans around and from the seabed.
+//
+// State space: OMPL's Dubins curves (SE(2), forward only) with the vehicle's turning radius,
+// times the depth z, interpolated linearly along each Dubins curve; motions climbing or diving
+// steeper than max_climb_angle (|dz| > tan(angle) * horizontal length) are invalid. For the
+// horizontal prediction model z stays at the start depth.
+//
+// Validity: a level pose (roll = pitch = 0, the Dubins heading as yaw) is valid when the
+// engine's exact hull clearance (engine/collision/hull_clearance.h, the query the collision
+// monitor uses) is >= clearance_margin + kStepFloor. Motions are checked by conservative
+// advancement: from a checked pose with clearance c the next pose checked is (c - margin) / L
+// further along, where L bounds how far any hull point moves per unit of horizontal arc length
+// (sqrt(1 + slope^2) for the CB plus HullReach / radius for the yaw rotation) and the clearance
+// is 1-Lipschitz in the hull's displacement. Every pose between two checks therefore keeps
+// clearance >= margin, so no obstacle, however thin, is skipped; steps never fall below
+// kStepFloor of hull displacement because a checked pose needs margin + kStepFloor.
+//
+// Termination: deterministic. The search stops after `iterations` planner iterations (one
+// termination-condition evaluation per iteration: an RRT* sample, a BIT* edge or vertex
+// expansion, a LazyPRM* roadmap step); `time_budget` is a wall-clock safety cap only, and a
+// search it cuts short is reported (`time_capped`) because its route then depends on the
+// machine. OMPL's RNG is seeded with `seed` before every search. "prm_star" is OMPL's LazyPRM*
+// (PRM*'s asymptotically optimal roadmap with lazy edge checks): OMPL's PRM* checks for a
+// solution on a second thread, which makes the roadmap it stops with depend on timing.
+//
+// The solution is simplified (OMPL's vertex reduction and shortcutting, fixed step counts) and
+// smoothed (B-spline vertex averaging), every change validated as above, then sampled at most
+// kRouteSpacing apart into a Route ending at the goal.
+
+#include <memory>
+#include <string>
+
+#include "control/planning/route.h"
+#include "engine/collision/hull_clearance.h"
+#include "engine/world/world.h"
+
+namespace auvsim {
+
+struct PlanOutcome {
+  bool found = false;
+  Route route;
+  std::string reason;  // why there is no route (empty when found)
+  double planning_ms = 0.0;
+  long iterations = 0;       // planner iterations used
+  bool time_capped = false;  // the wall-clock cap ended the search before `iterations`
+  double straight_line_m = 0.0;
+  double route_min_clearance_m = kInf;  // hull clearance over the route's poses
+};
+
+class RoutePlanner {
+ public:
+  static constexpr double kStepFloor = 0.05;     // m of hull displacement, see above
+  static constexpr double kRouteSpacing = 0.25;  // m between route poses
+
+  // `turning_radius` is the Dubins radius (m); `three_d` plans depth too. `world` must outlive
+  // the planner.
+  RoutePlanner(const World& world, double turning_radius, bool three_d);
+  ~RoutePlanner();
+
+  // A route from `start` (heading `heading`) to within the goal tolerance of `goal`, around the
+  // obstacles at the poses in `obstacles` (any subset of the world's) and the seabed.
+  PlanOutcome Plan(const Vec3& start, double heading, const Vec3& goal,
+                   const ObstacleStates& obstacles) const;
+
+  // The hull clearance of the level pose (position, heading) the planner checks.
+  double Clearance(const Vec3& position, double heading, const ObstacleStates& obstacles) const;
+
+  // Hull displacement per unit of horizontal arc length for a motion of slope dz/ds.
+  double DisplacementRate(double slope) const;
+
+  double turning_radius() const { return radius_; }
+  bool three_d() const { return three_d_; }
+
+  // The world's obstacles that never move, at their poses (what a route is planned around).
+  static ObstacleStates StaticObstacles(const World& world);
+
+ private:
+  const World& world_;
+  const PlannerSpec& spec_;
+  double radius_;
+  bool three_d_;
+  HullClearance clearance_;
+};
+
+}  // namespace auvsim
