@@ -20,6 +20,9 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "engine/spec/scalar_parse.h"
 #include "engine/world/obstacle_motion.h"
@@ -181,12 +184,40 @@ ObstacleStates RoutePlanner::StaticObstacles(const World& world) {
   return out;
 }
 
+// The engine's exact clearance (HullClearance::MeasureSeabed / MeasureObstacle, the functions
+// behind Measure) with a tighter broad phase than Measure's bounding spheres, which for the
+// tall cylinders of walls and pillars bound nothing: a cylinder lies inside the infinite
+// vertical cylinder of its larger radius and an ellipsoid inside the sphere of its largest
+// semi-axis, and no hull point is farther than HullReach from the CB. Obstacles are visited by
+// increasing lower bound and the rest skipped once none can beat the best exact value, so the
+// result is exactly Measure's minimum.
 double RoutePlanner::Clearance(const Vec3& position, double heading,
                                const ObstacleStates& obstacles) const {
   VehicleState s;
   s.position = position;
   s.euler = Vec3(0.0, 0.0, heading);
-  return clearance_.Measure(s, obstacles).clearance;
+  double best = clearance_.MeasureSeabed(s).clearance;
+  const double reach = clearance_.HullReach();
+  std::vector<std::pair<double, const ObstacleState*>> candidates;
+  candidates.reserve(obstacles.size());
+  for (const ObstacleState& o : obstacles) {
+    const ObstacleSpec& spec = world_.spec.obstacles[static_cast<size_t>(o.id)];
+    double lower = -kInf;  // meshes: always measured
+    if (const auto* c = std::get_if<CylinderSpec>(&spec)) {
+      lower = std::hypot(position.x() - o.position.x(), position.y() - o.position.y()) -
+              c->radii.maxCoeff() - reach;
+    } else if (const auto* e = std::get_if<EllipsoidSpec>(&spec)) {
+      lower = (position - o.position).norm() - e->radii.maxCoeff() - reach;
+    }
+    if (lower < best) candidates.emplace_back(lower, &o);
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [lower, o] : candidates) {
+    if (lower >= best) break;
+    best = std::min(best, clearance_.MeasureObstacle(s, *o).clearance);
+  }
+  return best;
 }
 
 double RoutePlanner::DisplacementRate(double slope) const {

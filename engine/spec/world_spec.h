@@ -309,8 +309,8 @@ struct PlannerReplanSpec {
 
 struct PlannerSpec {
   std::string kind = "none";
-  int iterations = 1500;         // planner iterations (RRT*: samples; BIT*: batches x 100)
-  double time_budget = 2.0;      // s, wall-clock safety cap on one search
+  int iterations = 800;          // planner iterations (termination-condition checks)
+  double time_budget = 10.0;     // s, wall-clock safety cap on one search
   double clearance_margin = 0.5; // m, hull clearance every route pose keeps
   unsigned seed = 1;             // ompl::RNG seed
   double max_climb_angle = 0.35; // rad, bound on the route's climb/dive (3-D models)

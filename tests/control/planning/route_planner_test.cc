@@ -1,0 +1,123 @@
+// The route planner on the planning worlds: the validity it checks is the engine's hull
+// clearance, the smoothed route keeps the margin, the same seed gives the same route, and an
+// enclosed goal gives a reason instead of a route.
+
+#include "control/planning/route_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "control/planning/turning_radius.h"
+#include "engine/collision/hull_clearance.h"
+#include "engine/spec/load_world.h"
+
+namespace auvsim {
+namespace {
+
+World Load(const std::string& name) {
+  return CompileWorld(
+      LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/worlds/planning/" + name + ".yaml"));
+}
+
+Vec3 Start(const World& w) {
+  const InitialStateSpec& s = w.spec.vehicle.initial;
+  return Vec3(s.x, s.y, s.z);
+}
+
+PlanOutcome PlanWorld(const World& world, double radius) {
+  const RoutePlanner planner(world, radius, false);
+  return planner.Plan(Start(world), world.spec.vehicle.initial.psi,
+                      world.spec.mission.goal->position, RoutePlanner::StaticObstacles(world));
+}
+
+TEST(RoutePlanner, ClearanceIsTheCollisionMonitorsOnRandomPoses) {
+  const World world = Load("u_barrier");
+  const RoutePlanner planner(world, 4.0, false);
+  const HullClearance monitor(world);
+  const ObstacleStates obstacles = RoutePlanner::StaticObstacles(world);
+  ASSERT_EQ(obstacles.size(), world.spec.obstacles.size());  // nothing moves in this world
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(10, 34), y(-10, 10), yaw(-M_PI, M_PI);
+  int near = 0;
+  for (int i = 0; i < 2000; ++i) {
+    VehicleState s;
+    s.position = Vec3(x(rng), y(rng), 5.0);
+    s.euler = Vec3(0, 0, yaw(rng));
+    const double expected = monitor.Measure(s, obstacles).clearance;
+    EXPECT_DOUBLE_EQ(planner.Clearance(s.position, s.euler.z(), obstacles), expected);
+    near += expected < 1.0;
+  }
+  EXPECT_GT(near, 100);  // many poses close to or inside the barrier
+}
+
+TEST(RoutePlanner, SmoothedRouteKeepsTheMarginEverywhere) {
+  const World world = Load("pillar_wall");
+  const double radius = MeasureSteadyTurn(world.spec).radius;
+  const PlanOutcome out = PlanWorld(world, radius);
+  ASSERT_TRUE(out.found) << out.reason;
+  EXPECT_FALSE(out.time_capped);
+  const double margin = world.spec.mission.planner.clearance_margin;
+  const RoutePlanner planner(world, radius, false);
+  const ObstacleStates obstacles = RoutePlanner::StaticObstacles(world);
+  const std::vector<RoutePose>& poses = out.route.poses();
+  // Between poses too: 10 linear steps per route spacing, heading interpolated.
+  for (size_t i = 0; i + 1 < poses.size(); ++i) {
+    for (int k = 0; k < 10; ++k) {
+      const double t = k / 10.0;
+      const Vec3 p = (1 - t) * poses[i].position + t * poses[i + 1].position;
+      const double yaw = poses[i].heading +
+                         t * std::remainder(poses[i + 1].heading - poses[i].heading, 2 * M_PI);
+      ASSERT_GE(planner.Clearance(p, yaw, obstacles), margin) << "at route pose " << i;
+    }
+    EXPECT_LE((poses[i + 1].position - poses[i].position).norm(),
+              RoutePlanner::kRouteSpacing + 1e-9 + world.spec.mission.goal->tolerance * (i + 2 == poses.size()));
+  }
+  // The wall is in the way: the route is longer than the straight line, ends at the goal and
+  // passes the wall through the gap (y in 6.6 .. 12.4 at x = 20).
+  EXPECT_GT(out.route.length(), out.straight_line_m);
+  EXPECT_LT((poses.back().position - world.spec.mission.goal->position).norm(), 1e-9);
+  const double at_wall = out.route.PositionAt(out.route.Project(Vec3(20, 9.5, 5), 0, 1e9)).y();
+  EXPECT_GT(at_wall, 6.6);
+  EXPECT_LT(at_wall, 12.4);
+}
+
+TEST(RoutePlanner, SameSeedSameRouteOtherSeedOtherRoute) {
+  const World world = Load("pillar_wall");
+  const PlanOutcome a = PlanWorld(world, 4.0);
+  const PlanOutcome b = PlanWorld(world, 4.0);
+  ASSERT_TRUE(a.found && b.found);
+  ASSERT_EQ(a.route.poses().size(), b.route.poses().size());
+  for (size_t i = 0; i < a.route.poses().size(); ++i) {
+    EXPECT_EQ(a.route.poses()[i].position, b.route.poses()[i].position) << i;
+    EXPECT_EQ(a.route.poses()[i].heading, b.route.poses()[i].heading) << i;
+  }
+  World other = world;
+  other.spec.mission.planner.seed = 2;
+  const PlanOutcome c = PlanWorld(other, 4.0);
+  ASSERT_TRUE(c.found);
+  EXPECT_NE(c.route.length(), a.route.length());
+}
+
+TEST(RoutePlanner, EnclosedGoalGivesAReasonNotARoute) {
+  const World world = Load("no_route");
+  const PlanOutcome out = PlanWorld(world, 4.0);
+  EXPECT_FALSE(out.found);
+  EXPECT_TRUE(out.route.empty());
+  EXPECT_NE(out.reason.find("no collision-free route"), std::string::npos) << out.reason;
+  EXPECT_EQ(out.iterations, world.spec.mission.planner.iterations);
+}
+
+TEST(RoutePlanner, StartInsideTheMarginIsNamed) {
+  const World world = Load("pillar_wall");
+  const RoutePlanner planner(world, 4.0, false);
+  const PlanOutcome out = planner.Plan(Vec3(20, -0.9, 5), M_PI / 2, Vec3(40, 0, 5),
+                                       RoutePlanner::StaticObstacles(world));
+  EXPECT_FALSE(out.found);
+  EXPECT_NE(out.reason.find("the start pose"), std::string::npos) << out.reason;
+  EXPECT_NE(out.reason.find("obstacles["), std::string::npos) << out.reason;
+}
+
+}  // namespace
+}  // namespace auvsim
