@@ -49,7 +49,8 @@ Vec3 Route::PositionAt(double s) const {
   if (poses_.empty()) return Vec3::Zero();
   if (s <= 0.0) return poses_.front().position;
   if (s >= arc_.back()) return poses_.back().position;
-  const size_t i = static_cast<size_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin());
+  const size_t i =
+      static_cast<size_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin());
   const double span = arc_[i] - arc_[i - 1];
   const double t = span > 0.0 ? (s - arc_[i - 1]) / span : 0.0;
   return poses_[i - 1].position + t * (poses_[i].position - poses_[i - 1].position);

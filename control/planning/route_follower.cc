@@ -21,8 +21,8 @@ std::string Stamp(double t) { return "t=" + FormatDouble(t) + ": planner: "; }
 RouteFollower::RouteFollower(const World& world, bool three_d, double yaw_rate_bound)
     : world_(world),
       spec_(world.spec.mission.planner),
-      planner_(std::make_unique<RoutePlanner>(world, DubinsRadius(world.spec, yaw_rate_bound),
-                                              three_d)),
+      planner_(
+          std::make_unique<RoutePlanner>(world, DubinsRadius(world.spec, yaw_rate_bound), three_d)),
       static_obstacles_(RoutePlanner::StaticObstacles(world)) {}
 
 RouteFollower::~RouteFollower() = default;
@@ -111,8 +111,8 @@ bool RouteFollower::Replan(const ControlRequest& request, double yaw, const std:
   last_plan_t_ = request.t;
   if (!out.found) {
     ++replan_failures_;
-    log_.push_back(Stamp(request.t) + "replan (" + why + ") found no route, keeping the old one: " +
-                   out.reason);
+    log_.push_back(Stamp(request.t) + "replan (" + why +
+                   ") found no route, keeping the old one: " + out.reason);
     return false;
   }
   ++replans_;

@@ -100,7 +100,8 @@ class ConservativeMotionValidator : public ob::MotionValidator {
     double t_valid = 0.0;
     auto fail = [&] {
       if (last_valid != nullptr) {
-        if (last_valid->first != nullptr) si_->getStateSpace()->interpolate(s1, s2, t_valid, last_valid->first);
+        if (last_valid->first != nullptr)
+          si_->getStateSpace()->interpolate(s1, s2, t_valid, last_valid->first);
         last_valid->second = t_valid;
       }
       return false;
@@ -333,14 +334,16 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   out.iterations = count;
   out.time_capped = capped;
 
-  const std::string search = FormatDouble(static_cast<double>(count)) + " iterations of " +
-                             spec_.kind + " (" + margin_text + ", turning radius " +
-                             FormatDouble(radius_) + " m" + (capped ? ", cut short by the " +
-                             FormatDouble(spec_.time_budget) + " s time cap" : std::string()) + ")";
+  const std::string search =
+      FormatDouble(static_cast<double>(count)) + " iterations of " + spec_.kind + " (" +
+      margin_text + ", turning radius " + FormatDouble(radius_) + " m" +
+      (capped ? ", cut short by the " + FormatDouble(spec_.time_budget) + " s time cap"
+              : std::string()) +
+      ")";
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
     std::ostringstream reason;
-    reason << "no collision-free route from " << Vector(start) << " to " << Vector(target)
-           << " in " << search;
+    reason << "no collision-free route from " << Vector(start) << " to " << Vector(target) << " in "
+           << search;
     if (pdef->hasApproximateSolution()) {
       reason << "; the search came no closer than " << FormatDouble(pdef->getSolutionDifference())
              << " m to the goal";
@@ -355,8 +358,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   simplifier.reduceVertices(path);
   simplifier.shortcutPath(path);
   simplifier.smoothBSpline(path, 3);
-  const auto count_poses =
-      static_cast<unsigned>(std::ceil(path.length() / kRouteSpacing)) + 1;
+  const auto count_poses = static_cast<unsigned>(std::ceil(path.length() / kRouteSpacing)) + 1;
   path.interpolate(std::max(2u, count_poses));
 
   std::vector<RoutePose> poses;

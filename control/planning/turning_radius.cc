@@ -39,8 +39,8 @@ SteadyTurn MeasureSteadyTurn(const WorldSpec& spec) {
   while (turned < 2 * M_PI && time < 600.0) {
     plant.Advance(1);
     const VehicleState now = plant.State();
-    length += std::hypot(now.position.x() - before.position.x(),
-                         now.position.y() - before.position.y());
+    length +=
+        std::hypot(now.position.x() - before.position.x(), now.position.y() - before.position.y());
     turned += std::abs(std::remainder(now.euler.z() - before.euler.z(), 2 * M_PI));
     time += plant.substep();
     before = now;

@@ -54,7 +54,7 @@ inline constexpr std::array<std::string_view, 5> kPlanColumns = {"t", "stage", "
 inline constexpr std::array<std::string_view, 9> kConstraintColumns = {
     "t", "obstacle", "shape", "cx", "cy", "cz", "ax", "ay", "az"};
 inline constexpr std::array<std::string_view, 6> kRouteColumns = {"t", "index", "x",
-                                                                  "y", "z", "psi"};
+                                                                  "y", "z",     "psi"};
 inline constexpr std::array<std::string_view, 5> kObstacleColumns = {"t", "obstacle", "x", "y",
                                                                      "z"};
 

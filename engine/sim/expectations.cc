@@ -88,8 +88,8 @@ std::vector<ExpectationResult> EvaluateExpectations(const ExpectSpec& expect, co
   const bool aborted = m.stop_reason == "aborted";
   if (expect.mission_aborted || aborted) {
     const bool expected = expect.mission_aborted.value_or(false);
-    results.push_back({"mission_aborted", expected ? "true" : "false", aborted ? 1.0 : 0.0,
-                       aborted == expected});
+    results.push_back(
+        {"mission_aborted", expected ? "true" : "false", aborted ? 1.0 : 0.0, aborted == expected});
   }
   if (expect.min_collisions) {
     results.push_back({"min_collisions", ">= " + std::to_string(*expect.min_collisions),

@@ -100,8 +100,9 @@ class Validator {
     }
     const std::string& controller = spec_.controller.kind;
     if (controller != "mpc" && controller != "gp_mpc") {
-      Fail("mission.planner.kind", "expected controller.kind mpc or gp_mpc to follow the route of " +
-                                       kind + ", got '" + controller + "'");
+      Fail("mission.planner.kind",
+           "expected controller.kind mpc or gp_mpc to follow the route of " + kind + ", got '" +
+               controller + "'");
     }
     if (m.planner.seed == 0) {
       Fail("mission.planner.seed", "expected a seed >= 1 (0 asks OMPL for a random one), got 0");

@@ -309,13 +309,13 @@ struct PlannerReplanSpec {
 
 struct PlannerSpec {
   std::string kind = "none";
-  int iterations = 800;          // planner iterations (termination-condition checks)
-  double time_budget = 10.0;     // s, wall-clock safety cap on one search
-  double clearance_margin = 0.5; // m, hull clearance every route pose keeps
-  unsigned seed = 1;             // ompl::RNG seed
-  double max_climb_angle = 0.35; // rad, bound on the route's climb/dive (3-D models)
-  double lookahead = 4.0;        // m, how far along the route ahead of the vehicle guidance aims
-  double bounds_margin = 20.0;   // m, sampling box = start/goal box grown by this
+  int iterations = 800;           // planner iterations (termination-condition checks)
+  double time_budget = 10.0;      // s, wall-clock safety cap on one search
+  double clearance_margin = 0.5;  // m, hull clearance every route pose keeps
+  unsigned seed = 1;              // ompl::RNG seed
+  double max_climb_angle = 0.35;  // rad, bound on the route's climb/dive (3-D models)
+  double lookahead = 4.0;         // m, how far along the route ahead of the vehicle guidance aims
+  double bounds_margin = 20.0;    // m, sampling box = start/goal box grown by this
   PlannerReplanSpec replan;
 
   template <class Archive>
