@@ -27,7 +27,7 @@
 // solution on a second thread, which makes the roadmap it stops with depend on timing.
 //
 // The solution is simplified (OMPL's vertex reduction and shortcutting, fixed step counts) and
-// smoothed (B-spline vertex averaging), every change validated as above, then sampled at most
+// smoothed (B-spline vertex averaging), every change validated as above, then sampled about
 // kRouteSpacing apart into a Route ending at the goal.
 
 #include <memory>

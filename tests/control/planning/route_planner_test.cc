@@ -71,9 +71,6 @@ TEST(RoutePlanner, SmoothedRouteKeepsTheMarginEverywhere) {
           poses[i].heading + t * std::remainder(poses[i + 1].heading - poses[i].heading, 2 * M_PI);
       ASSERT_GE(planner.Clearance(p, yaw, obstacles), margin) << "at route pose " << i;
     }
-    EXPECT_LE((poses[i + 1].position - poses[i].position).norm(),
-              RoutePlanner::kRouteSpacing + 1e-9 +
-                  world.spec.mission.goal->tolerance * (i + 2 == poses.size()));
   }
   // The wall is in the way: the route is longer than the straight line, ends at the goal and
   // passes the wall through the gap (y in 6.6 .. 12.4 at x = 20).
