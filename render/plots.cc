@@ -926,14 +926,14 @@ std::vector<fs::path> WritePathOverlayPlot(const fs::path& stem, const std::stri
       x.Add(Component(path, 0));
       y.Add(Component(path, 1));
     }
-    DrawTopViewExtras(*runs.front().record, *runs.front().spec, &x, &y, true);
+    DrawTopViewExtras(*runs.front().record, *runs.front().world, &x, &y, true);
     Axes(x.Padded(), y.Padded(), true, "x (m)", "y (m)", title);
     for (size_t i = 0; i < runs.size(); ++i) {
       const std::vector<Vec3> path = Positions(runs[i].record->trajectory);
       Line(Component(path, 0), Component(path, 1),
            i < succeeded.size() && succeeded[i] ? kBlue : kRed, 1, 1.0);
     }
-    DrawTopViewExtras(*runs.front().record, *runs.front().spec, nullptr, nullptr, false);
+    DrawTopViewExtras(*runs.front().record, *runs.front().world, nullptr, nullptr, false);
     Legend({"succeeded", "failed"}, {kBlue, kRed}, {1, 1});
   });
 }

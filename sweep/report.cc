@@ -9,7 +9,9 @@
 #include "engine/record/atomic_file.h"
 #include "engine/record/run_record.h"
 #include "engine/record/run_schema.h"
+#include "engine/spec/load_world.h"
 #include "engine/spec/scalar_parse.h"
+#include "engine/world/world.h"
 #include "render/html_page.h"
 #include "render/plots.h"
 #include "sweep/results.h"
@@ -221,20 +223,20 @@ ReportFiles WriteSweepReport(const SweepDir& dir, const ReportOptions& options) 
     const size_t shown = std::min(done.size(), options.max_overlay_paths);
     if (shown > 0) {
       std::vector<RunRecord> records;
-      std::vector<WorldSpec> specs;
+      std::vector<World> worlds;  // the first run's, compiled so meshes draw by their triangles
       std::vector<bool> succeeded;
       try {
         for (size_t j = 0; j < shown; ++j) {
           const ResultRow& row = table.rows[done[j * done.size() / shown]];
           records.push_back(ReadRunRecord(dir.RunDir(row.id)));
           succeeded.push_back(row.state == RunState::kSucceeded);
-          if (specs.empty()) {
-            specs.push_back(
-                LoadWorldFile(dir.RunDir(row.id) / run_schema::kResolvedWorldFile).spec);
+          if (worlds.empty()) {
+            worlds.push_back(
+                CompileWorld(LoadWorldFile(dir.RunDir(row.id) / run_schema::kResolvedWorldFile)));
           }
         }
         std::vector<PlotRun> runs;
-        for (const RunRecord& r : records) runs.push_back({"", &r, &specs.front()});
+        for (const RunRecord& r : records) runs.push_back({"", &r, &worlds.front()});
         draw(
             "path overlay",
             [&] {
