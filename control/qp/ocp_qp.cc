@@ -1,0 +1,101 @@
+#include "control/qp/ocp_qp.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace auvsim {
+
+OcpQpStage OcpQpStage::Zero(int nx, int nu, int rows, bool last) {
+  OcpQpStage s;
+  if (!last) {
+    s.A = Eigen::MatrixXd::Zero(nx, nx);
+    s.B = Eigen::MatrixXd::Zero(nx, nu);
+    s.b = Eigen::VectorXd::Zero(nx);
+  }
+  s.Q = Eigen::MatrixXd::Zero(nx, nx);
+  s.S = Eigen::MatrixXd::Zero(nu, nx);
+  s.R = Eigen::MatrixXd::Zero(nu, nu);
+  s.q = Eigen::VectorXd::Zero(nx);
+  s.r = Eigen::VectorXd::Zero(nu);
+  s.C = Eigen::MatrixXd::Zero(rows, nx);
+  s.D = Eigen::MatrixXd::Zero(rows, nu);
+  s.d = Eigen::VectorXd::Zero(rows);
+  return s;
+}
+
+double KktResiduals::Max() const {
+  return std::max({stationarity, dynamics, inequality, dual, complementarity});
+}
+
+KktResiduals ComputeKktResiduals(const OcpQp& qp, const OcpQpIterate& w) {
+  KktResiduals out;
+  const int n = qp.horizon();
+  out.dynamics = (w.x[0] - qp.x0).lpNorm<Eigen::Infinity>();
+  for (int k = 0; k <= n; ++k) {
+    const OcpQpStage& s = qp.stages[k];
+    const Eigen::VectorXd& x = w.x[k];
+    const Eigen::VectorXd& u = w.u[k];
+    const Eigen::VectorXd& lambda = w.lambda[k];
+    if (k > 0) {
+      Eigen::VectorXd gx = s.Q * x + s.S.transpose() * u + s.q - w.pi[k] - s.C.transpose() * lambda;
+      if (k < n) gx += s.A.transpose() * w.pi[k + 1];
+      out.stationarity = std::max(out.stationarity, gx.lpNorm<Eigen::Infinity>());
+    }
+    if (k < n) {
+      const Eigen::VectorXd gu =
+          s.R * u + s.S * x + s.r + s.B.transpose() * w.pi[k + 1] - s.D.transpose() * lambda;
+      out.stationarity = std::max(out.stationarity, gu.lpNorm<Eigen::Infinity>());
+      out.dynamics =
+          std::max(out.dynamics, (s.A * x + s.B * u + s.b - w.x[k + 1]).lpNorm<Eigen::Infinity>());
+    }
+    if (s.rows() > 0) {
+      const Eigen::VectorXd g = s.C * x + s.D * u - s.d;
+      out.inequality = std::max(out.inequality, (-g).maxCoeff());
+      out.dual = std::max(out.dual, (-lambda).maxCoeff());
+      out.complementarity =
+          std::max(out.complementarity, lambda.cwiseProduct(g).lpNorm<Eigen::Infinity>());
+    }
+  }
+  out.inequality = std::max(out.inequality, 0.0);
+  out.dual = std::max(out.dual, 0.0);
+  return out;
+}
+
+std::string ValidateOcpQp(const OcpQp& qp) {
+  std::ostringstream err;
+  const int n = qp.horizon();
+  if (n < 1) return "the QP needs at least one dynamics stage (found " + std::to_string(n) + ")";
+  const int nx = static_cast<int>(qp.x0.size());
+  if (!qp.x0.allFinite()) return "x0 is not finite";
+  for (int k = 0; k <= n; ++k) {
+    const OcpQpStage& s = qp.stages[k];
+    const int nu = s.nu(), rows = s.rows();
+    auto bad = [&](const char* what, const Eigen::MatrixXd& m, int r, int c) {
+      if (m.rows() != r || m.cols() != c) {
+        err << "stage " << k << ": " << what << " is " << m.rows() << "x" << m.cols()
+            << ", expected " << r << "x" << c;
+        return true;
+      }
+      if (!m.allFinite()) {
+        err << "stage " << k << ": " << what << " is not finite";
+        return true;
+      }
+      return false;
+    };
+    if (k == n && nu != 0) {
+      err << "stage " << k << " (the last) has " << nu << " inputs, expected 0";
+      return err.str();
+    }
+    if (bad("Q", s.Q, nx, nx) || bad("S", s.S, nu, nx) || bad("R", s.R, nu, nu) ||
+        bad("q", s.q, nx, 1) || bad("r", s.r, nu, 1) || bad("C", s.C, rows, nx) ||
+        bad("D", s.D, rows, nu) || bad("d", s.d, rows, 1)) {
+      return err.str();
+    }
+    if (k < n && (bad("A", s.A, nx, nx) || bad("B", s.B, nx, nu) || bad("b", s.b, nx, 1))) {
+      return err.str();
+    }
+  }
+  return "";
+}
+
+}  // namespace auvsim

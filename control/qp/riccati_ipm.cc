@@ -1,0 +1,325 @@
+#include "control/qp/riccati_ipm.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace auvsim {
+namespace {
+
+constexpr double kFractionToBoundary = 0.995;
+
+// Per-stage data of one interior-point iteration: the factorization of the Newton system's
+// Riccati recursion (fixed for predictor and corrector) and the vectors of one solve with it.
+struct StageWork {
+  Eigen::MatrixXd P;    // value-function Hessian at this stage
+  Eigen::MatrixXd Hux;  // S~ + B' P_{k+1} A
+  Eigen::MatrixXd K;    // feedback -Huu^-1 Hux
+  Eigen::LLT<Eigen::MatrixXd> Huu;
+  Eigen::VectorXd p, kk;              // value-function gradient, feedforward
+  Eigen::VectorXd qt, rt;             // reweighted gradients of the Newton QP
+  Eigen::VectorXd rd_x, rd_u;         // Lagrangian gradient without the dynamics multipliers
+  Eigen::VectorXd defect;             // A x + B u + b - x_next
+  Eigen::VectorXd ri;                 // C x + D u - t - d
+  Eigen::VectorXd t, lambda, weight;  // inequality slacks, multipliers, lambda / t
+  Eigen::VectorXd dx, du, dt, dlambda, pi;
+  Eigen::VectorXd dt_aff, dlambda_aff;
+};
+
+double StepToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
+  double alpha = 1.0;
+  for (int i = 0; i < v.size(); ++i) {
+    if (dv[i] < 0.0) alpha = std::min(alpha, -v[i] / dv[i]);
+  }
+  return alpha;
+}
+
+class Iteration {
+ public:
+  Iteration(const OcpQp& qp, OcpQpIterate* w) : qp_(qp), w_(*w), n_(qp.horizon()) {
+    work_.resize(n_ + 1);
+    for (int k = 0; k <= n_; ++k) {
+      const int rows = qp_.stages[k].rows();
+      rows_ += rows;
+      work_[k].dt_aff = Eigen::VectorXd::Zero(rows);
+      work_[k].dlambda_aff = Eigen::VectorXd::Zero(rows);
+    }
+  }
+  int rows() const { return rows_; }
+
+  // Residuals of the current iterate (without the dynamics multipliers) and the duality measure.
+  double Residuals() {
+    double complementarity = 0.0;
+    for (int k = 0; k <= n_; ++k) {
+      const OcpQpStage& s = qp_.stages[k];
+      StageWork& z = work_[k];
+      const Eigen::VectorXd& x = w_.x[k];
+      const Eigen::VectorXd& u = w_.u[k];
+      z.rd_x = s.Q * x + s.S.transpose() * u + s.q - s.C.transpose() * w_.lambda[k];
+      z.rd_u = s.R * u + s.S * x + s.r - s.D.transpose() * w_.lambda[k];
+      if (k < n_) z.defect = s.A * x + s.B * u + s.b - w_.x[k + 1];
+      z.ri = s.C * x + s.D * u - z.t - s.d;
+      complementarity += z.t.dot(w_.lambda[k]);
+    }
+    return rows_ > 0 ? complementarity / rows_ : 0.0;
+  }
+
+  // Factorizes the Riccati recursion of the Newton system at the current slacks/multipliers.
+  // Returns the first stage whose reduced Hessian is not positive definite, or -1.
+  int Factorize() {
+    for (int k = n_; k >= 0; --k) {
+      const OcpQpStage& s = qp_.stages[k];
+      StageWork& z = work_[k];
+      z.weight = w_.lambda[k].cwiseQuotient(z.t);
+      const Eigen::MatrixXd wc = z.weight.asDiagonal() * s.C;
+      const Eigen::MatrixXd qt = s.Q + s.C.transpose() * wc;
+      if (k == n_) {
+        z.P = qt;
+        continue;
+      }
+      const Eigen::MatrixXd& pn = work_[k + 1].P;
+      const Eigen::MatrixXd bp = s.B.transpose() * pn;
+      z.Hux = s.S + s.D.transpose() * wc + bp * s.A;
+      Eigen::MatrixXd huu = s.R + s.D.transpose() * z.weight.asDiagonal() * s.D + bp * s.B;
+      z.Huu.compute(huu);
+      // Near convergence the barrier weights span many orders of magnitude and the recursion's
+      // Schur complements lose their last digits: a reduced Hessian that should be positive
+      // definite can come out marginally not. A growing diagonal shift (relative to its size)
+      // recovers the direction; a genuinely indefinite one stays indefinite and is reported.
+      const double size = 1.0 + huu.cwiseAbs().maxCoeff();
+      for (double shift = 1e-12; z.Huu.info() != Eigen::Success && shift <= 1e-8; shift *= 100) {
+        z.Huu.compute(huu + Eigen::MatrixXd::Identity(huu.rows(), huu.cols()) * (shift * size));
+      }
+      if (z.Huu.info() != Eigen::Success) return k;
+      z.K = -z.Huu.solve(z.Hux);
+      if (k == 0) continue;  // x_0 is fixed: its value function is never needed
+      z.P = qt + s.A.transpose() * pn * s.A + z.Hux.transpose() * z.K;
+      z.P = 0.5 * (z.P + z.P.transpose()).eval();
+    }
+    return -1;
+  }
+
+  // One Newton direction for the complementarity target lambda t = target (per row: `rc` is
+  // lambda t + correction - sigma mu). Fills dx, du, dt, dlambda, pi.
+  void Direction(double sigma_mu, bool corrector) {
+    for (int k = n_; k >= 0; --k) {
+      const OcpQpStage& s = qp_.stages[k];
+      StageWork& z = work_[k];
+      Eigen::VectorXd rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
+      if (corrector) rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
+      const Eigen::VectorXd v = (rc + w_.lambda[k].cwiseProduct(z.ri)).cwiseQuotient(z.t);
+      z.qt = z.rd_x + s.C.transpose() * v;
+      z.rt = z.rd_u + s.D.transpose() * v;
+      if (k == n_) {
+        z.p = z.qt;
+        continue;
+      }
+      const StageWork& next = work_[k + 1];
+      const Eigen::VectorXd g = next.P * z.defect + next.p;
+      z.kk = -z.Huu.solve(z.rt + s.B.transpose() * g);
+      if (k > 0) z.p = z.qt + s.A.transpose() * g + z.Hux.transpose() * z.kk;
+    }
+    work_[0].dx = Eigen::VectorXd::Zero(qp_.x0.size());
+    for (int k = 0; k <= n_; ++k) {
+      const OcpQpStage& s = qp_.stages[k];
+      StageWork& z = work_[k];
+      if (k < n_) {
+        z.du = z.K * z.dx + z.kk;
+        StageWork& next = work_[k + 1];
+        next.dx = s.A * z.dx + s.B * z.du + z.defect;
+        next.pi = next.P * next.dx + next.p;
+      } else {
+        z.du.resize(0);
+      }
+      z.dt = s.C * z.dx + s.D * z.du + z.ri;
+      Eigen::VectorXd rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
+      if (corrector) rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
+      z.dlambda = -(rc + w_.lambda[k].cwiseProduct(z.dt)).cwiseQuotient(z.t);
+    }
+  }
+
+  bool DirectionFinite() const {
+    for (const StageWork& z : work_) {
+      if (!z.dx.allFinite() || !z.du.allFinite() || !z.dt.allFinite() || !z.dlambda.allFinite()) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  double MaxStep() const {
+    double alpha = 1.0;
+    for (int k = 0; k <= n_; ++k) {
+      alpha = std::min(alpha, StepToBoundary(work_[k].t, work_[k].dt));
+      alpha = std::min(alpha, StepToBoundary(w_.lambda[k], work_[k].dlambda));
+    }
+    return alpha;
+  }
+
+  double ComplementarityAfter(double alpha) const {
+    if (rows_ == 0) return 0.0;
+    double c = 0.0;
+    for (int k = 0; k <= n_; ++k) {
+      const StageWork& z = work_[k];
+      c += (z.t + alpha * z.dt).dot(w_.lambda[k] + alpha * z.dlambda);
+    }
+    return c / rows_;
+  }
+
+  void KeepAffine() {
+    for (StageWork& z : work_) {
+      z.dt_aff = z.dt;
+      z.dlambda_aff = z.dlambda;
+    }
+  }
+
+  void Step(double alpha) {
+    for (int k = 0; k <= n_; ++k) {
+      StageWork& z = work_[k];
+      w_.x[k] += alpha * z.dx;
+      if (k < n_) w_.u[k] += alpha * z.du;
+      if (k > 0) w_.pi[k] = z.pi;
+      z.t += alpha * z.dt;
+      w_.lambda[k] += alpha * z.dlambda;
+    }
+  }
+
+  void InitSlacks() {
+    for (int k = 0; k <= n_; ++k) {
+      const OcpQpStage& s = qp_.stages[k];
+      work_[k].t = (s.C * w_.x[k] + s.D * w_.u[k] - s.d).cwiseMax(1.0);
+    }
+  }
+
+  double MaxLambda() const {
+    double m = 0.0;
+    for (const Eigen::VectorXd& l : w_.lambda) {
+      if (l.size()) m = std::max(m, l.maxCoeff());
+    }
+    return m;
+  }
+
+ private:
+  const OcpQp& qp_;
+  OcpQpIterate& w_;
+  int n_;
+  int rows_ = 0;
+  std::vector<StageWork> work_;
+};
+
+double DataScale(const OcpQp& qp) {
+  double scale = 1.0;
+  for (const OcpQpStage& s : qp.stages) {
+    scale = std::max({scale, s.Q.lpNorm<Eigen::Infinity>(), s.R.lpNorm<Eigen::Infinity>(),
+                      s.q.lpNorm<Eigen::Infinity>(), s.r.lpNorm<Eigen::Infinity>()});
+  }
+  return scale;
+}
+
+OcpQpIterate ColdStart(const OcpQp& qp) {
+  const int n = qp.horizon();
+  OcpQpIterate w;
+  w.x.resize(n + 1);
+  w.u.resize(n + 1);
+  w.pi.assign(n + 1, Eigen::VectorXd::Zero(qp.x0.size()));
+  w.lambda.resize(n + 1);
+  w.x[0] = qp.x0;
+  for (int k = 0; k <= n; ++k) {
+    const OcpQpStage& s = qp.stages[k];
+    w.u[k] = Eigen::VectorXd::Zero(s.nu());
+    w.lambda[k] = Eigen::VectorXd::Ones(s.rows());
+    if (k < n) w.x[k + 1] = s.A * w.x[k] + s.b;
+  }
+  return w;
+}
+
+}  // namespace
+
+const char* QpStatusName(QpStatus status) {
+  switch (status) {
+    case QpStatus::kSolved:
+      return "solved";
+    case QpStatus::kMaxIterations:
+      return "maximum iterations reached";
+    case QpStatus::kInfeasible:
+      return "infeasible";
+    case QpStatus::kNotConvex:
+      return "not convex (reduced Hessian not positive definite)";
+    case QpStatus::kNumericalError:
+      return "numerical error (non-finite direction)";
+    case QpStatus::kInvalidInput:
+      return "invalid input";
+  }
+  return "unknown";
+}
+
+QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
+  QpResult result;
+  result.message = ValidateOcpQp(qp);
+  if (!result.message.empty()) {
+    result.status = QpStatus::kInvalidInput;
+    return result;
+  }
+  result.solution = ColdStart(qp);
+  OcpQpIterate& w = result.solution;
+  Iteration it(qp, &w);
+  it.InitSlacks();
+  const double scale = DataScale(qp);
+  const double tol = options_.tolerance;
+  result.status = QpStatus::kMaxIterations;
+  for (int iteration = 0; iteration <= options_.max_iterations; ++iteration) {
+    const double mu = it.Residuals();
+    if (iteration > 0) {
+      result.residuals = ComputeKktResiduals(qp, w);
+      const KktResiduals& r = result.residuals;
+      if (r.stationarity <= tol * scale && r.dynamics <= tol * scale && r.inequality <= tol &&
+          mu <= tol) {
+        result.status = QpStatus::kSolved;
+        break;
+      }
+      if (it.MaxLambda() > 1e10 * scale && std::max(r.inequality, r.dynamics) > tol) {
+        result.status = QpStatus::kInfeasible;
+        result.message = "the inequality multipliers diverge (max " +
+                         std::to_string(it.MaxLambda()) + ") with the constraints violated by " +
+                         std::to_string(std::max(r.inequality, r.dynamics));
+        break;
+      }
+    }
+    if (iteration == options_.max_iterations) break;
+    const int failed_stage = it.Factorize();
+    if (failed_stage >= 0) {
+      result.status = QpStatus::kNotConvex;
+      result.message = "the reduced input Hessian of stage " + std::to_string(failed_stage) +
+                       " is not positive definite";
+      break;
+    }
+    // Predictor (affine scaling), then Mehrotra's centring and second-order correction.
+    it.Direction(0.0, false);
+    double alpha = 1.0;
+    if (it.rows() > 0) {
+      const double alpha_aff = it.MaxStep();
+      const double mu_aff = it.ComplementarityAfter(alpha_aff);
+      const double sigma = std::pow(mu_aff / mu, 3);
+      it.KeepAffine();
+      it.Direction(sigma * mu, true);
+      alpha = std::min(1.0, kFractionToBoundary * it.MaxStep());
+    }
+    if (!it.DirectionFinite()) {
+      result.status = QpStatus::kNumericalError;
+      result.message = "non-finite Newton direction at iteration " + std::to_string(iteration);
+      break;
+    }
+    it.Step(alpha);
+    result.iterations = iteration + 1;
+  }
+  if (result.status == QpStatus::kMaxIterations) {
+    result.residuals = ComputeKktResiduals(qp, w);
+    result.message = "KKT residual " + std::to_string(result.residuals.Max()) + " after " +
+                     std::to_string(result.iterations) + " iterations";
+  }
+  return result;
+}
+
+}  // namespace auvsim

@@ -1,0 +1,253 @@
+#include "control/qp/riccati_ipm.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "tests/control/qp/support/ocp_qp_ipopt.h"
+
+namespace auvsim {
+namespace {
+
+// A random stage-structured QP shaped like the MPC's subproblem: stable-ish dynamics, a convex
+// stage cost with cross terms, input boxes, general state rows, and (optionally) per-stage soft
+// slacks: extra inputs outside the dynamics with an L1 + L2 cost and s >= 0. The rows are
+// built around a feasible rollout, so the QP is feasible; the cost pulls away from it, so some
+// rows are active at the optimum.
+OcpQp RandomQp(unsigned seed, int nx, int nu, int horizon, int slacks) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  auto random = [&](int r, int c) -> Eigen::MatrixXd {
+    Eigen::MatrixXd m(r, c);
+    for (double& v : m.reshaped()) v = uni(rng);
+    return m;
+  };
+  OcpQp qp;
+  qp.x0 = random(nx, 1);
+  Eigen::VectorXd x = qp.x0;
+  for (int k = 0; k <= horizon; ++k) {
+    const bool last = k == horizon;
+    const int ns = last ? 0 : slacks;
+    const int m = last ? 0 : nu + ns;  // inputs: controls, then slacks
+    const int general = 2;
+    const int rows = last ? general : 2 * nu + ns + general;
+    OcpQpStage s = OcpQpStage::Zero(nx, m, rows, last);
+    const Eigen::MatrixXd l = random(nx + nu, nx + nu);
+    Eigen::MatrixXd h =
+        l * l.transpose() / (nx + nu) + 0.1 * Eigen::MatrixXd::Identity(nx + nu, nx + nu);
+    s.Q = h.topLeftCorner(nx, nx);
+    s.q = 3.0 * random(nx, 1);
+    if (!last) {
+      s.S.topRows(nu) = h.bottomLeftCorner(nu, nx);
+      s.R.topLeftCorner(nu, nu) = h.bottomRightCorner(nu, nu);
+      for (int i = 0; i < ns; ++i) {
+        s.R(nu + i, nu + i) = 2.0;  // L2 slack weight
+        s.r[nu + i] = 5.0;          // L1 slack weight
+      }
+      s.r.head(nu) = 3.0 * random(nu, 1);
+      s.A = Eigen::MatrixXd::Identity(nx, nx) + 0.2 * random(nx, nx);
+      s.B.leftCols(nu) = random(nx, nu);
+      s.b = 0.1 * random(nx, 1);
+    }
+    // Feasible reference point: a random input inside the boxes, the rollout's state.
+    const Eigen::VectorXd u_feasible = 0.4 * random(nu, 1);
+    int row = 0;
+    if (!last) {
+      for (int i = 0; i < nu; ++i) {
+        s.D(row, i) = 1.0;
+        s.d[row++] = -0.5;  // u >= -0.5
+        s.D(row, i) = -1.0;
+        s.d[row++] = -0.5;  // u <= 0.5
+      }
+      for (int i = 0; i < ns; ++i) {
+        s.D(row, nu + i) = 1.0;
+        s.d[row++] = 0.0;  // s >= 0
+      }
+    }
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(m);
+    if (!last) u.head(nu) = u_feasible;
+    for (int i = 0; i < general; ++i, ++row) {
+      s.C.row(row) = random(1, nx);
+      if (!last) s.D.row(row).head(nu) = random(1, nu);
+      if (i < ns) s.D(row, nu + i) = 1.0;  // softened by slack i
+      s.d[row] = s.C.row(row).dot(x) + s.D.row(row).dot(u) - 0.2 * std::abs(uni(rng));
+    }
+    if (!last) x = s.A * x + s.B * u + s.b;
+    qp.stages.push_back(s);
+  }
+  return qp;
+}
+
+int ActiveRows(const OcpQp& qp, const OcpQpIterate& w) {
+  int active = 0;
+  for (int k = 0; k <= qp.horizon(); ++k) {
+    const OcpQpStage& s = qp.stages[k];
+    const Eigen::VectorXd g = s.C * w.x[k] + s.D * w.u[k] - s.d;
+    for (int i = 0; i < g.size(); ++i) active += std::abs(g[i]) < 1e-7;
+  }
+  return active;
+}
+
+double PrimalDistance(const OcpQpIterate& a, const OcpQpIterate& b) {
+  double d = 0.0;
+  for (size_t k = 0; k < a.x.size(); ++k) {
+    d = std::max(d, (a.x[k] - b.x[k]).lpNorm<Eigen::Infinity>());
+    if (a.u[k].size()) d = std::max(d, (a.u[k] - b.u[k]).lpNorm<Eigen::Infinity>());
+  }
+  return d;
+}
+
+bool AllFinite(const OcpQpIterate& w) {
+  for (size_t k = 0; k < w.x.size(); ++k) {
+    if (!w.x[k].allFinite() || !w.u[k].allFinite() || !w.lambda[k].allFinite()) return false;
+  }
+  return true;
+}
+
+TEST(RiccatiIpm, MatchesIpoptOnRandomStageStructuredQps) {
+  struct Shape {
+    int nx, nu, horizon, slacks;
+  };
+  int active_total = 0;
+  for (const Shape& shape : {Shape{4, 2, 10, 0}, Shape{6, 2, 15, 2}, Shape{8, 3, 20, 1}}) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      SCOPED_TRACE("nx " + std::to_string(shape.nx) + " seed " + std::to_string(seed));
+      const OcpQp qp = RandomQp(seed, shape.nx, shape.nu, shape.horizon, shape.slacks);
+      const QpResult ours = RiccatiIpm().Solve(qp);
+      ASSERT_TRUE(ours.ok()) << QpStatusName(ours.status) << ": " << ours.message;
+      const testing::IpoptQpSolution reference = testing::SolveWithIpopt(qp);
+      ASSERT_TRUE(reference.ok) << reference.status;
+      EXPECT_LE(PrimalDistance(ours.solution, reference.primal), 1e-8);
+      EXPECT_NEAR(testing::QpObjective(qp, ours.solution), reference.objective,
+                  1e-8 * (1.0 + std::abs(reference.objective)));
+      const KktResiduals r = ComputeKktResiduals(qp, ours.solution);
+      EXPECT_LE(r.Max(), 1e-8) << "stationarity " << r.stationarity << " dynamics " << r.dynamics
+                               << " complementarity " << r.complementarity;
+      active_total += ActiveRows(qp, ours.solution);
+    }
+  }
+  // The comparison means something only if inequality rows bind at the optima.
+  EXPECT_GE(active_total, 12);
+}
+
+TEST(RiccatiIpm, EqualityOnlyQpMatchesTheDenseKktSolveInOneNewtonStep) {
+  OcpQp qp = RandomQp(7, 4, 2, 8, 0);
+  for (OcpQpStage& s : qp.stages) {
+    s.C.resize(0, s.nx());
+    s.D.resize(0, s.nu());
+    s.d.resize(0);
+  }
+  const QpResult ours = RiccatiIpm().Solve(qp);
+  ASSERT_TRUE(ours.ok()) << ours.message;
+  EXPECT_EQ(ours.iterations, 1);
+  // Dense KKT: [H E'; E 0] [z; nu] = [-g; e] over z = [x_1..x_N, u_0..u_{N-1}].
+  const int n = qp.horizon(), nx = 4, nu = 2;
+  const int vars = n * nx + n * nu, eqs = n * nx;
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(vars + eqs, vars + eqs);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(vars + eqs);
+  auto xi = [&](int k) { return (k - 1) * nx; };  // x_k, k >= 1
+  auto ui = [&](int k) { return n * nx + k * nu; };
+  for (int k = 0; k <= n; ++k) {
+    const OcpQpStage& s = qp.stages[k];
+    if (k > 0) {
+      kkt.block(xi(k), xi(k), nx, nx) += s.Q;
+      rhs.segment(xi(k), nx) -= s.q;
+    }
+    if (k < n) {
+      kkt.block(ui(k), ui(k), nu, nu) += s.R;
+      rhs.segment(ui(k), nu) -= s.r + s.S * qp.x0 * (k == 0);
+      if (k > 0) {
+        kkt.block(ui(k), xi(k), nu, nx) += s.S;
+        kkt.block(xi(k), ui(k), nx, nu) += s.S.transpose();
+      }
+      // x_{k+1} - A x_k - B u_k = b (+ A x0 at k = 0)
+      const int e = vars + k * nx;
+      kkt.block(e, xi(k + 1), nx, nx) += Eigen::MatrixXd::Identity(nx, nx);
+      kkt.block(xi(k + 1), e, nx, nx) += Eigen::MatrixXd::Identity(nx, nx);
+      kkt.block(e, ui(k), nx, nu) -= s.B;
+      kkt.block(ui(k), e, nu, nx) -= s.B.transpose();
+      if (k > 0) {
+        kkt.block(e, xi(k), nx, nx) -= s.A;
+        kkt.block(xi(k), e, nx, nx) -= s.A.transpose();
+      }
+      rhs.segment(e, nx) =
+          s.b + (k == 0 ? Eigen::VectorXd(s.A * qp.x0) : Eigen::VectorXd::Zero(nx));
+    }
+  }
+  const Eigen::VectorXd z = kkt.fullPivLu().solve(rhs);
+  double d = 0.0;
+  for (int k = 1; k <= n; ++k) {
+    d = std::max(d, (ours.solution.x[k] - z.segment(xi(k), nx)).lpNorm<Eigen::Infinity>());
+  }
+  for (int k = 0; k < n; ++k) {
+    d = std::max(d, (ours.solution.u[k] - z.segment(ui(k), nu)).lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_LE(d, 1e-10);
+}
+
+TEST(RiccatiIpm, ContradictoryBoundsAreReportedInfeasibleWithFiniteIterates) {
+  OcpQp qp = RandomQp(3, 4, 2, 6, 0);
+  // u_0[0] >= 0.5 and u_0[0] <= -0.5 at stage 2.
+  qp.stages[2].d[0] = 0.5;
+  qp.stages[2].d[1] = 0.5;
+  const QpResult r = RiccatiIpm().Solve(qp);
+  EXPECT_EQ(r.status, QpStatus::kInfeasible) << QpStatusName(r.status) << ": " << r.message;
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_TRUE(AllFinite(r.solution));
+}
+
+TEST(RiccatiIpm, DegenerateQpWithDuplicateRowsAndNoInputCostSolves) {
+  OcpQp qp = RandomQp(5, 4, 2, 8, 0);
+  for (int k = 0; k < qp.horizon(); ++k) {
+    OcpQpStage& s = qp.stages[k];
+    // A linear program in u (only the boxes keep it bounded), every row written twice.
+    s.R.setZero();
+    s.S.setZero();
+    const int rows = s.rows();
+    s.C.conservativeResize(2 * rows, Eigen::NoChange);
+    s.D.conservativeResize(2 * rows, Eigen::NoChange);
+    s.d.conservativeResize(2 * rows);
+    s.C.bottomRows(rows) = s.C.topRows(rows);
+    s.D.bottomRows(rows) = s.D.topRows(rows);
+    s.d.tail(rows) = s.d.head(rows);
+  }
+  const QpResult ours = RiccatiIpm().Solve(qp);
+  ASSERT_TRUE(ours.ok()) << QpStatusName(ours.status) << ": " << ours.message;
+  EXPECT_LE(ComputeKktResiduals(qp, ours.solution).Max(), 1e-8);
+  const testing::IpoptQpSolution reference = testing::SolveWithIpopt(qp);
+  ASSERT_TRUE(reference.ok) << reference.status;
+  EXPECT_NEAR(testing::QpObjective(qp, ours.solution), reference.objective,
+              1e-7 * (1.0 + std::abs(reference.objective)));
+}
+
+TEST(RiccatiIpm, ConcaveInputCostIsReportedNotConvex) {
+  OcpQp qp = RandomQp(4, 4, 2, 6, 0);
+  qp.stages[3].R = -10.0 * Eigen::MatrixXd::Identity(2, 2);
+  qp.stages[3].S.setZero();
+  const QpResult r = RiccatiIpm().Solve(qp);
+  EXPECT_EQ(r.status, QpStatus::kNotConvex) << QpStatusName(r.status);
+  EXPECT_NE(r.message.find("stage 3"), std::string::npos) << r.message;
+  EXPECT_TRUE(AllFinite(r.solution));
+}
+
+TEST(RiccatiIpm, MalformedQpsAreRejectedWithTheStageAndBlock) {
+  OcpQp qp = RandomQp(2, 4, 2, 5, 0);
+  qp.stages[2].q[1] = std::numeric_limits<double>::quiet_NaN();
+  QpResult r = RiccatiIpm().Solve(qp);
+  EXPECT_EQ(r.status, QpStatus::kInvalidInput);
+  EXPECT_EQ(r.message, "stage 2: q is not finite");
+
+  qp = RandomQp(2, 4, 2, 5, 0);
+  qp.stages[1].B.resize(4, 3);
+  qp.stages[1].B.setZero();
+  r = RiccatiIpm().Solve(qp);
+  EXPECT_EQ(r.status, QpStatus::kInvalidInput);
+  EXPECT_EQ(r.message, "stage 1: B is 4x3, expected 4x2");
+}
+
+}  // namespace
+}  // namespace auvsim
