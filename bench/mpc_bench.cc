@@ -1,14 +1,18 @@
 // MPC solve times on the closed loop (engine/sim/simulation.h: the 6-DOF plant, the world's
 // obstacles and noise; warm-started Ipopt, one solve per control period), for the three prediction
 // models on the paper's worlds. Reports the solve-time median, p95 and max, iterations and the
-// closed-loop real-time factor (simulated / wall time).
-//   build-*/mpc_bench --benchmark_counters_tabular=true
-// Targets (brief): horizontal p=15 <= 3 ms, 3-D p=10 <= 5 ms, 6-DOF p=20 <= 10 ms median,
-// closed loop >= 50x real time. MUMPS is not thread-safe: benchmarks run one at a time.
+// closed-loop real-time factor (simulated / wall time). With --profile, also the split of a mean
+// solve (ms) into our TNLP callbacks (f, grad f, g, Jacobian, Hessian), the linear solver (MUMPS)
+// and Ipopt itself.
+//   build-*/mpc_bench --benchmark_counters_tabular=true [--profile]
+// Targets (issue 14): Ipopt horizontal p=15 <= 3 ms, 3-D p=10 <= 5 ms, 6-DOF p=20 <= 5 ms median,
+// closed loop >= 30x real time; sqp_rti horizontal <= 0.3 ms, 3-D <= 0.5 ms, >= 300x real time.
+// MUMPS is not thread-safe: benchmarks run one at a time.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstring>
 #include <string>
 
 #include "control/mpc/mpc_controller.h"
@@ -19,10 +23,14 @@
 namespace auvsim {
 namespace {
 
-void ClosedLoop(benchmark::State& state, const std::string& world_file, double seconds) {
-  const LoadedWorld loaded = LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/" + world_file);
+bool g_profile = false;  // --profile
+
+void ClosedLoop(benchmark::State& state, const std::string& world_file, double seconds,
+                const std::string& solver) {
+  const LoadedWorld loaded = LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/" + world_file,
+                                           {"controller.mpc.solver=" + solver});
   const World world = CompileWorld(loaded);
-  std::map<std::string, double> mpc;
+  std::map<std::string, double> mpc, profile;
   double wall = 0.0, simulated = 0.0;
   for (auto _ : state) {
     Simulation simulation(world, MakeMpcController(world));
@@ -30,7 +38,9 @@ void ClosedLoop(benchmark::State& state, const std::string& world_file, double s
     simulation.AdvanceTo(seconds);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     simulated += simulation.time();
-    mpc = simulation.Finish().controller_metrics.at("mpc");
+    const auto metrics = simulation.Finish().controller_metrics;
+    mpc = metrics.at("mpc");
+    profile = metrics.at("mpc_profile");
   }
   state.counters["solve_ms_median"] = mpc["solve_ms.median"];
   state.counters["solve_ms_p95"] = mpc["solve_ms.p95"];
@@ -39,20 +49,54 @@ void ClosedLoop(benchmark::State& state, const std::string& world_file, double s
   state.counters["failures"] = mpc["failures"];
   state.counters["solves"] = mpc["solves"];
   state.counters["realtime_factor"] = simulated / wall;
+  if (g_profile) {
+    for (const char* key : {"f_ms", "grad_f_ms", "g_ms", "jac_g_ms", "h_ms", "linear_solver_ms",
+                            "ipopt_ms", "wall_ms"}) {
+      state.counters[std::string("mean_") + key] = profile.at(key);
+    }
+  }
 }
 
-BENCHMARK_CAPTURE(ClosedLoop, horizontal_p15_static_c, "worlds/paper/static_c.yaml", 60.0)
+BENCHMARK_CAPTURE(ClosedLoop, horizontal_p15_static_c, "worlds/paper/static_c.yaml", 60.0, "ipopt")
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(ClosedLoop, model3d_p10_3d_a, "worlds/paper/3d_a.yaml", 60.0)
+BENCHMARK_CAPTURE(ClosedLoop, model3d_p10_3d_a, "worlds/paper/3d_a.yaml", 60.0, "ipopt")
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(ClosedLoop, tracking6dof_p20_spiral_feasible,
-                  "worlds/paper/track_spiral_feasible.yaml", 40.0)
+                  "worlds/paper/track_spiral_feasible.yaml", 40.0, "ipopt")
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+// The same loops with one SQP step per period on the structured QP (controller.mpc.solver).
+BENCHMARK_CAPTURE(ClosedLoop, sqp_rti_horizontal_p15_static_c, "worlds/paper/static_c.yaml", 60.0,
+                  "sqp_rti")
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(ClosedLoop, sqp_rti_model3d_p10_3d_a, "worlds/paper/3d_a.yaml", 60.0, "sqp_rti")
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(ClosedLoop, sqp_rti_tracking6dof_p20_spiral_feasible,
+                  "worlds/paper/track_spiral_feasible.yaml", 40.0, "sqp_rti")
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace auvsim
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // Our switch first: Google Benchmark rejects flags it does not know.
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--profile") == 0) {
+      auvsim::g_profile = true;
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -34,6 +34,7 @@ class MpcController final : public Controller {
   std::vector<double> ObstacleGrowth() const;
   void FillObstacles(const ControlRequest& request, MpcParameters* par,
                      std::vector<ActiveConstraint>* active);
+  void AddProfile(const SolveOutcome& out);
 
   const PredictionModelInfo& model_;
   MpcExtension extension_;
@@ -50,6 +51,10 @@ class MpcController final : public Controller {
   SolveStatistics stats_;
   double max_slack_ = 0.0;
   int inexact_ = 0;  // solves stopped by max_iter/max_cpu_time at a feasible iterate
+  // Profile sums over all solves (metrics group "mpc_profile", per-solve means).
+  CallbackTimes callback_sum_;
+  double linear_solver_sum_ms_ = 0.0;
+  double wall_sum_ms_ = 0.0;
   std::vector<std::string> log_;
 };
 
@@ -67,7 +72,8 @@ MpcController::MpcController(const World& world, MpcExtension extension)
                               using Model = std::decay_t<decltype(nominal)>;
                               return new MpcNlp<Model>(nominal, config_);
                             });
-  solver_ = std::make_unique<MpcSolver>(nlp, world.spec.controller.mpc.ipopt);
+  solver_ = std::make_unique<MpcSolver>(nlp, world.spec.controller.mpc.ipopt,
+                                        world.spec.controller.mpc.solver);
   last_input_ = Eigen::VectorXd::Zero(model_.inputs());
 }
 
@@ -104,6 +110,16 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
   obstacles_.Fill(request, plan, growth, p, par, active);
 }
 
+void MpcController::AddProfile(const SolveOutcome& out) {
+  callback_sum_.f += out.callbacks.f;
+  callback_sum_.grad_f += out.callbacks.grad_f;
+  callback_sum_.g += out.callbacks.g;
+  callback_sum_.jac_g += out.callbacks.jac_g;
+  callback_sum_.h += out.callbacks.h;
+  linear_solver_sum_ms_ += out.linear_solver_ms;
+  wall_sum_ms_ += out.wall_ms;
+}
+
 ControlResult MpcController::Compute(const ControlRequest& request) {
   const VehicleState& s = request.measured;
   MpcParameters par;
@@ -134,6 +150,7 @@ ControlResult MpcController::Compute(const ControlRequest& request) {
     const SolveOutcome out = solver_->Solve(par, steps_since_solution_);
     const bool ok = (out.ok || out.inexact) && solver_->nlp().SolutionInput(0).allFinite();
     stats_.Add(out.wall_ms, out.iterations, ok);
+    AddProfile(out);
     result.solve_failed = !ok;
     if (ok && out.inexact) {
       ++inexact_;
@@ -194,6 +211,18 @@ void MpcController::ReportMetrics(
   m["max_slack"] = max_slack_;
   m["inexact"] = inexact_;
   if (extension_.obstacle_growth) m["tightening_max_m"] = max_tightening_;
+  // Where a solve's wall time goes, mean ms per solve: our callbacks, MUMPS, Ipopt itself.
+  std::map<std::string, double>& profile = (*metrics)["mpc_profile"];
+  const double n = std::max(1, stats_.solves());
+  profile["f_ms"] = callback_sum_.f / n;
+  profile["grad_f_ms"] = callback_sum_.grad_f / n;
+  profile["g_ms"] = callback_sum_.g / n;
+  profile["jac_g_ms"] = callback_sum_.jac_g / n;
+  profile["h_ms"] = callback_sum_.h / n;
+  profile["callbacks_ms"] = callback_sum_.total() / n;
+  profile["linear_solver_ms"] = linear_solver_sum_ms_ / n;
+  profile["ipopt_ms"] = (wall_sum_ms_ - callback_sum_.total() - linear_solver_sum_ms_) / n;
+  profile["wall_ms"] = wall_sum_ms_ / n;
 }
 
 }  // namespace

@@ -13,11 +13,47 @@
 #include <IpTNLP.hpp>
 
 #include <Eigen/Core>
+#include <chrono>
+#include <string>
 #include <vector>
 
 #include "control/mpc/mpc_problem.h"
+#include "control/qp/riccati_ipm.h"
 
 namespace auvsim {
+
+// Wall time (ms) spent in the TNLP's own callbacks, accumulated over solves: the profile's
+// "our callbacks" share (bench/mpc_bench --profile).
+struct CallbackTimes {
+  double f = 0.0, grad_f = 0.0, g = 0.0, jac_g = 0.0, h = 0.0;
+  double total() const { return f + grad_f + g + jac_g + h; }
+};
+
+// Adds the lifetime of the scope to one CallbackTimes field.
+class ScopedCallbackTimer {
+ public:
+  explicit ScopedCallbackTimer(double* sink_ms)
+      : sink_ms_(sink_ms), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedCallbackTimer() {
+    *sink_ms_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+            .count();
+  }
+  ScopedCallbackTimer(const ScopedCallbackTimer&) = delete;
+  ScopedCallbackTimer& operator=(const ScopedCallbackTimer&) = delete;
+
+ private:
+  double* sink_ms_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// One Gauss-Newton SQP step on the multiple-shooting problem (see MpcNlpBase::SqpStep).
+struct SqpStepOutcome {
+  bool ok = false;
+  int qp_iterations = 0;
+  double step_norm = 0.0;  // infinity norm of the primal step
+  std::string status;      // the QP solver's status and message, for logs
+};
 
 class MpcNlpBase : public Ipopt::TNLP {
  public:
@@ -27,7 +63,10 @@ class MpcNlpBase : public Ipopt::TNLP {
   // Sets the initial guess. With a previous solution and steps >= 1, that solution shifted by
   // `steps` stages (primal and multipliers) and returns true; otherwise a rollout of the model
   // from x0 under the previous input, and returns false (cold start).
-  virtual bool PrepareStart(int steps) = 0;
+  // `resimulate`: re-run the model from x0 under the shifted inputs (Ipopt: a start that meets
+  // the dynamics); false keeps the shifted states, whose defects the next SQP step closes (the
+  // real-time iteration's multiple-shooting warm start).
+  virtual bool PrepareStart(int steps, bool resimulate = true) = 0;
   virtual bool HasSolution() const = 0;
   virtual bool LastSolveSucceeded() const = 0;
   // Stopped by the iteration/time limit at a constraint-satisfying iterate (stored as the plan).
@@ -41,6 +80,15 @@ class MpcNlpBase : public Ipopt::TNLP {
   virtual Eigen::MatrixXd StateJacobian(const Eigen::VectorXd& x,
                                         const Eigen::VectorXd& u) const = 0;
   virtual void ForgetSolution() = 0;
+  // One SQP step from the current starting point (PrepareStart, or the previous SqpStep): the
+  // dynamics and the obstacle constraints linearized there, the quadratic cost exact (Gauss-
+  // Newton: no constraint curvature), solved by the structured QP solver, full step. On success
+  // the result is the stored solution and the next step's linearization point.
+  virtual SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) = 0;
+  const CallbackTimes& callback_times() const { return callback_times_; }
+
+ protected:
+  CallbackTimes callback_times_;
 };
 
 }  // namespace auvsim

@@ -84,15 +84,53 @@ class MpcNlp final : public MpcNlpBase {
     return StepJacobian(x.data(), u.data()).template leftCols<kNx>();
   }
 
-  bool PrepareStart(int steps) override {
+  bool PrepareStart(int steps, bool resimulate = true) override {
     if (has_solution_ && steps >= 1) {
       ShiftFromSolution(steps);
       SetInitialState();
-      ResimulateStates();
+      if (resimulate) ResimulateStates();
       return true;
     }
     Rollout();
     return false;
+  }
+
+  SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) override {
+    SqpStepOutcome out;
+    const OcpQp qp = LinearizedQp();
+    const QpResult r = qp_solver.Solve(qp);
+    out.qp_iterations = r.iterations;
+    out.status = QpStatusName(r.status);
+    if (!r.message.empty()) out.status += ": " + r.message;
+    last_inexact_ = false;
+    last_ok_ = r.ok();
+    last_status_ = r.ok() ? Ipopt::SUCCESS : Ipopt::ERROR_IN_STEP_COMPUTATION;
+    if (!r.ok()) return out;
+    const OcpQpIterate& w = r.solution;
+    for (int k = 0; k <= p_; ++k) {
+      for (int i = 0; i < kNx; ++i) {
+        out.step_norm = std::max(out.step_norm, std::abs(w.x[k][i]));
+        z_[X(k) + i] += w.x[k][i];
+      }
+      if (k == p_) break;
+      for (int i = 0; i < kNu; ++i) {
+        out.step_norm = std::max(out.step_norm, std::abs(w.u[k][i]));
+        z_[U(k) + i] += w.u[k][i];
+      }
+      for (int j = 0; j < config_.obstacle_slots; ++j) {
+        for (int b = 0; b < balls_; ++b) {
+          z_[Slack(k + 1, j, b)] = w.u[k][kNu + j * balls_ + b];
+        }
+      }
+    }
+    out.ok = true;
+    sol_ = z_;
+    sol_zl_.assign(n_, 0.0);
+    sol_zu_.assign(n_, 0.0);
+    sol_lambda_.assign(m_, 0.0);  // Gauss-Newton needs no multipliers
+    sol_slot_ids_ = par_.slot_ids;
+    has_solution_ = true;
+    return out;
   }
 
   // ------------------------------------------------------------------ TNLP
@@ -152,6 +190,7 @@ class MpcNlp final : public MpcNlpBase {
   }
 
   bool eval_f(Index, const Number* z, bool, Number& obj) override {
+    ScopedCallbackTimer timer(&callback_times_.f);
     double f = 0.0;
     for (int k = 0; k < p_; ++k) {
       const double* x = z + X(k + 1);
@@ -171,6 +210,7 @@ class MpcNlp final : public MpcNlpBase {
   }
 
   bool eval_grad_f(Index, const Number* z, bool, Number* grad) override {
+    ScopedCallbackTimer timer(&callback_times_.grad_f);
     std::fill(grad, grad + n_, 0.0);
     for (int k = 0; k < p_; ++k) {
       const double* x = z + X(k + 1);
@@ -191,6 +231,7 @@ class MpcNlp final : public MpcNlpBase {
   }
 
   bool eval_g(Index, const Number* z, bool, Index, Number* g) override {
+    ScopedCallbackTimer timer(&callback_times_.g);
     for (int k = 0; k < p_; ++k) {
       double xn[kNx];
       model_.Step(z + X(k), z + U(k), xn);
@@ -213,6 +254,7 @@ class MpcNlp final : public MpcNlpBase {
 
   bool eval_jac_g(Index, const Number* z, bool, Index, Index, Index* iRow, Index* jCol,
                   Number* values) override {
+    ScopedCallbackTimer timer(&callback_times_.jac_g);
     int e = 0;
     const double decay = 1.0 - config_.cbf_gamma;
     for (int k = 0; k < p_; ++k) {
@@ -275,6 +317,7 @@ class MpcNlp final : public MpcNlpBase {
 
   bool eval_h(Index, const Number* z, bool, Number obj_factor, Index, const Number* lambda, bool,
               Index, Index* iRow, Index* jCol, Number* values) override {
+    ScopedCallbackTimer timer(&callback_times_.h);
     if (!values) {
       int e = 0;
       for (int k = 0; k <= p_; ++k) {
@@ -444,6 +487,101 @@ class MpcNlp final : public MpcNlpBase {
       for (int c = 0; c < kNa; ++c) out(Model::kActive[a], Model::kActive[c]) = h(a, c);
     }
     return out;
+  }
+
+  // The QP of one SQP step around the starting point z_ (x-bar, u-bar), in the step
+  // (Delta x, Delta u) and the absolute slacks. The input-change cost couples u_k and u_{k-1}, so
+  // the QP's stage state is [Delta x_k; Delta u_{k-1}] (fixed at 0 for k = 0) and its stage
+  // input [Delta u_k; slacks of the obstacle rows at stage k+1]. Those rows are written at stage k
+  // through the linearized dynamics, so the CBF form h(x_{k+1}) - (1 - gamma) h(x_k) stays
+  // stage-wise. Costs follow eval_f (no 1/2): Hessians 2Q, 2R, 2S, 2 rho.
+  OcpQp LinearizedQp() const {
+    constexpr int kNa = kNx + kNu;
+    const int ns = rows_per_stage_;
+    const double decay = 1.0 - config_.cbf_gamma;
+    OcpQp qp;
+    qp.x0 = Eigen::VectorXd::Zero(kNa);
+    qp.stages.reserve(p_ + 1);
+    Eigen::Matrix<double, kNx, kNb> J;
+    std::vector<double> xn(kNx);
+    for (int k = 0; k <= p_; ++k) {
+      const bool last = k == p_;
+      const int nv = last ? 0 : kNu + ns;
+      const int max_rows = 2 * kNx + (last ? 0 : 2 * kNu + 2 * ns);
+      OcpQpStage st = OcpQpStage::Zero(kNa, nv, max_rows, last);
+      const double* x = &z_[X(k)];
+      int row = 0;
+      if (k > 0) {
+        for (int i = 0; i < kNx; ++i) {
+          st.Q(i, i) = 2.0 * config_.Q[i];
+          st.q[i] = 2.0 * config_.Q[i] * (x[i] - par_.x_ref[k][i]);
+          // Hard state bounds, relaxed to the measured state as in get_bounds_info.
+          const double lo = std::min(config_.state_min[i], par_.x0[i]);
+          const double hi = std::max(config_.state_max[i], par_.x0[i]);
+          if (std::isfinite(lo)) {
+            st.C(row, i) = 1.0;
+            st.d[row++] = lo - x[i];
+          }
+          if (std::isfinite(hi)) {
+            st.C(row, i) = -1.0;
+            st.d[row++] = x[i] - hi;
+          }
+        }
+      }
+      if (!last) {
+        const double* u = &z_[U(k)];
+        J = StepJacobian(x, u);
+        model_.Step(x, u, xn.data());
+        st.A.template topLeftCorner<kNx, kNx>() = J.template leftCols<kNx>();
+        st.B.template topLeftCorner<kNx, kNu>() = J.template rightCols<kNu>();
+        for (int i = 0; i < kNu; ++i) st.B(kNx + i, i) = 1.0;
+        for (int i = 0; i < kNx; ++i) st.b[i] = xn[i] - z_[X(k + 1) + i];
+        for (int i = 0; i < kNu; ++i) {
+          const double du = u[i] - (k == 0 ? par_.u_prev[i] : z_[U(k - 1) + i]);
+          st.R(i, i) = 2.0 * (config_.R[i] + config_.S[i]);
+          st.r[i] = 2.0 * config_.R[i] * u[i] + 2.0 * config_.S[i] * du;
+          if (k > 0) {
+            st.Q(kNx + i, kNx + i) += 2.0 * config_.S[i];
+            st.q[kNx + i] -= 2.0 * config_.S[i] * du;
+            st.S(i, kNx + i) = -2.0 * config_.S[i];
+          }
+          st.D(row, i) = 1.0;
+          st.d[row++] = config_.input_min[i] - u[i];
+          st.D(row, i) = -1.0;
+          st.d[row++] = u[i] - config_.input_max[i];
+        }
+        for (int s = 0; s < ns; ++s) {
+          st.R(kNu + s, kNu + s) = 2.0 * config_.slack_penalty;
+          st.r[kNu + s] = config_.slack_penalty;
+          st.D(row, kNu + s) = 1.0;
+          st.d[row++] = 0.0;
+        }
+        for (int j = 0; j < config_.obstacle_slots; ++j) {
+          if (!Enabled(j)) continue;
+          for (int b = 0; b < balls_; ++b) {
+            const Jet2<5> next = HJet(&z_[X(k + 1)], k + 1, j, b);
+            const Jet2<5> now = HJet(x, k, j, b);
+            Eigen::Matrix<double, 1, kNx> g_next = Eigen::Matrix<double, 1, kNx>::Zero();
+            Eigen::Matrix<double, 1, kNx> g_now = Eigen::Matrix<double, 1, kNx>::Zero();
+            for (int q : pose_vars_) {
+              g_next[Model::kPose[q]] = next.g[q];
+              g_now[Model::kPose[q]] = now.g[q];
+            }
+            const int s = j * balls_ + b;
+            st.C.row(row).template head<kNx>() =
+                g_next * J.template leftCols<kNx>() - decay * g_now;
+            st.D.row(row).template head<kNu>() = g_next * J.template rightCols<kNu>();
+            st.D(row, kNu + s) = 1.0;
+            st.d[row++] = -(next.v + g_next.dot(st.b.template head<kNx>()) - decay * now.v);
+          }
+        }
+      }
+      st.C.conservativeResize(row, Eigen::NoChange);
+      st.D.conservativeResize(row, Eigen::NoChange);
+      st.d.conservativeResize(row);
+      qp.stages.push_back(std::move(st));
+    }
+    return qp;
   }
 
   void SetInitialState() {

@@ -1,8 +1,8 @@
 #pragma once
 // One IpoptApplication (initialized once) driving one MPC problem, with the warm-start recipe
 // of docs/references.md#ipopt-warm-start: previous primal and multipliers shifted one stage,
-// warm_start_init_point, small mu_init, neg_curv_test_tol. MUMPS (Ipopt 3.11) is not
-// thread-safe: never run two solves at once in a process.
+// warm_start_init_point, mu_init 1e-8 and acceptable_iter 1 on warm starts, neg_curv_test_tol.
+// MUMPS (Ipopt 3.11) is not thread-safe: never run two solves at once in a process.
 
 #include <IpIpoptApplication.hpp>
 
@@ -20,11 +20,19 @@ struct SolveOutcome {
   int iterations = 0;
   double wall_ms = 0.0;
   std::string status;  // Ipopt's return status, for logs
+  // Where the wall time went: our TNLP callbacks, the linear solver (MUMPS: scaling, symbolic
+  // and numeric factorization, back solves, from Ipopt's timing statistics); the rest of
+  // wall_ms is Ipopt itself.
+  CallbackTimes callbacks;
+  double linear_solver_ms = 0.0;
 };
 
 class MpcSolver {
  public:
-  MpcSolver(Ipopt::SmartPtr<MpcNlpBase> nlp, const IpoptSpec& options);
+  // `kind` kSqpRti: one SQP step per Solve on the structured QP solver (control/qp), warm; up
+  // to kColdSqpSteps steps from a cold start. Ipopt is then only kept for its options.
+  MpcSolver(Ipopt::SmartPtr<MpcNlpBase> nlp, const IpoptSpec& options,
+            MpcSolverKind kind = MpcSolverKind::kIpopt);
   // `steps_since_solution`: control steps since the stored solution was computed (1 normally).
   SolveOutcome Solve(const MpcParameters& parameters, int steps_since_solution);
   MpcNlpBase& nlp() { return *nlp_; }
@@ -32,6 +40,12 @@ class MpcSolver {
   Ipopt::IpoptApplication& app() { return *app_; }
 
  private:
+  static constexpr int kColdSqpSteps = 20;
+  static constexpr double kColdSqpStepTolerance = 1e-6;
+  SolveOutcome SolveSqp(bool warm);
+
+  MpcSolverKind kind_;
+  RiccatiIpm qp_solver_;
   Ipopt::SmartPtr<MpcNlpBase> nlp_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
 };

@@ -349,6 +349,14 @@ struct IpoptSpec {
   }
 };
 
+// How the MPC solves its problem each control period: Ipopt to convergence, or one Gauss-Newton
+// SQP step (real-time iteration) on the structured QP solver of control/qp.
+enum class MpcSolverKind { kIpopt, kSqpRti };
+inline const std::vector<std::string_view>& EnumNames(MpcSolverKind) {
+  static const std::vector<std::string_view> names = {"ipopt", "sqp_rti"};
+  return names;
+}
+
 struct MpcSpec {
   // The prediction model, by its name in the table of engine/spec/prediction_models.h.
   PredictionModel model = PredictionModel::kHorizontal;
@@ -365,6 +373,7 @@ struct MpcSpec {
   // distance constraint (eq. 44), smaller values start avoiding earlier.
   double cbf_gamma = 1.0;
   int hull_balls = 3;  // balls covering the hull capsule in obstacle constraints
+  MpcSolverKind solver = MpcSolverKind::kIpopt;
   IpoptSpec ipopt;
   // What the controller believes the vehicle is (its prediction models, the tracking model's
   // dynamic inversion, the nominal step GP residual training learns against): Prestero's
@@ -387,6 +396,7 @@ struct MpcSpec {
     a->Visit("slack_penalty", &slack_penalty, check::Positive{});
     a->Visit("cbf_gamma", &cbf_gamma, check::InRange{1e-3, 1.0});
     a->Visit("hull_balls", &hull_balls, check::InRange{1, 16});
+    a->Visit("solver", &solver);
     a->Visit("ipopt", &ipopt);
     a->Visit("nominal_coefficients", &nominal_coefficients);
   }

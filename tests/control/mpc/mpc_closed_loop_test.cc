@@ -131,6 +131,20 @@ TEST(MpcClosedLoopTest, HorizontalAvoidsACylinderWithTheRealHullAndReachesTheGoa
             << r.mpc["solve_ms.median"] << " ms, failures " << r.mpc["failures"] << "\n";
 }
 
+// The same scenario with one Gauss-Newton SQP step per period on the structured QP solver
+// (controller.mpc.solver: sqp_rti) instead of Ipopt to convergence.
+TEST(MpcClosedLoopTest, SqpRtiAvoidsTheCylinderWithTheRealHullAndReachesTheGoal) {
+  std::string yaml = kHorizontal;
+  const std::string anchor = "    cbf_gamma: 0.3\n";
+  yaml.replace(yaml.find(anchor), anchor.size(), anchor + "    solver: sqp_rti\n");
+  LoopResult r = RunLoop(yaml);
+  EXPECT_TRUE(r.goal_reached);
+  EXPECT_GT(r.min_level, 1.0) << "a hull point entered the obstacle";
+  EXPECT_TRUE(r.commands_finite);
+  EXPECT_GT(r.mpc["solves"], 100);
+  EXPECT_EQ(r.mpc["failures"], 0);
+}
+
 TEST(MpcClosedLoopTest, Model3dAvoidsAnEllipsoidAndReachesADeeperGoal) {
   LoopResult r = RunLoop(R"(
 vehicle:
