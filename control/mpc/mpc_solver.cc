@@ -96,6 +96,26 @@ MpcSolver::MpcSolver(Ipopt::SmartPtr<MpcNlpBase> nlp, const IpoptSpec& o, MpcSol
 }
 
 SolveOutcome MpcSolver::Solve(const MpcParameters& parameters, int steps_since_solution) {
+  SolveOutcome out = SolveIpopt(parameters, steps_since_solution);
+  if (kind_ == MpcSolverKind::kIpopt && out.warm && !out.ok && !out.inexact) {
+    // A warm start at mu 1e-8 can stall when the problem moved (a new obstacle slot, a
+    // rebuilt GP posterior): retry once from a cold start before reporting a failure.
+    SolveOutcome cold = SolveIpopt(parameters, 0);
+    cold.iterations += out.iterations;
+    cold.wall_ms += out.wall_ms;
+    cold.linear_solver_ms += out.linear_solver_ms;
+    cold.callbacks.f += out.callbacks.f;
+    cold.callbacks.grad_f += out.callbacks.grad_f;
+    cold.callbacks.g += out.callbacks.g;
+    cold.callbacks.jac_g += out.callbacks.jac_g;
+    cold.callbacks.h += out.callbacks.h;
+    cold.status = out.status + "; cold retry: " + cold.status;
+    return cold;
+  }
+  return out;
+}
+
+SolveOutcome MpcSolver::SolveIpopt(const MpcParameters& parameters, int steps_since_solution) {
   SolveOutcome out;
   nlp_->SetParameters(parameters);
   out.warm = nlp_->PrepareStart(steps_since_solution, kind_ == MpcSolverKind::kIpopt);

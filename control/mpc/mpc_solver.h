@@ -42,6 +42,7 @@ class MpcSolver {
  private:
   static constexpr int kColdSqpSteps = 20;
   static constexpr double kColdSqpStepTolerance = 1e-6;
+  SolveOutcome SolveIpopt(const MpcParameters& parameters, int steps_since_solution);
   SolveOutcome SolveSqp(bool warm);
 
   MpcSolverKind kind_;
