@@ -1,5 +1,8 @@
 // Plant throughput: the open-loop simulation at 200 Hz with 20 Hz outputs (simulated seconds per
 // wall second), the bare hydrodynamic model evaluation, and an empty Bullet step for reference.
+// Each also runs on two threads at once (independent objects, wall time): the rate the machine
+// gives two threads of this work is the ceiling for anything that steps simulations in parallel
+// (python's VectorEnv, sweeps' local pool); counters are summed over the threads.
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
@@ -38,7 +41,11 @@ void BM_OpenLoopSimulation(benchmark::State& state) {
   state.counters["us_per_substep"] = benchmark::Counter(
       substeps * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_OpenLoopSimulation)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OpenLoopSimulation)
+    ->Unit(benchmark::kMillisecond)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime();
 
 void BM_ModelAccelerations(benchmark::State& state) {
   const Remus100Model model(Remus100Coefficients{}, 1030.0, true);
@@ -55,7 +62,11 @@ void BM_ModelAccelerations(benchmark::State& state) {
     nu[1] += 1e-12 * nu_dot[1];  // a dependency chain so calls are not hoisted
   }
 }
-BENCHMARK(BM_ModelAccelerations)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_ModelAccelerations)
+    ->Unit(benchmark::kNanosecond)
+    ->Threads(1)
+    ->Threads(2)
+    ->UseRealTime();
 
 // One rigid body, no forces, no callback: the floor the plant's substep builds on.
 void BM_EmptyBulletStep(benchmark::State& state) {
@@ -75,7 +86,7 @@ void BM_EmptyBulletStep(benchmark::State& state) {
   for (auto _ : state) world.stepSimulation(0.005, 1, 0.005);
   world.removeRigidBody(&body);
 }
-BENCHMARK(BM_EmptyBulletStep)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_EmptyBulletStep)->Unit(benchmark::kNanosecond)->Threads(1)->Threads(2)->UseRealTime();
 
 }  // namespace
 }  // namespace auvsim

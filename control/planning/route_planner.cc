@@ -9,7 +9,6 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
@@ -309,9 +308,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
   ob::PlannerPtr planner;
-  if (spec_.kind == "bit_star") {
-    planner = std::make_shared<og::BITstar>(si);
-  } else if (spec_.kind == "prm_star") {
+  if (spec_.kind == "prm_star") {
     planner = std::make_shared<og::LazyPRMstar>(si);
   } else {
     planner = std::make_shared<og::RRTstar>(si);

@@ -19,8 +19,8 @@
 // kStepFloor of hull displacement because a checked pose needs margin + kStepFloor.
 //
 // Termination: deterministic. The search stops after `iterations` planner iterations (one
-// termination-condition evaluation per iteration: an RRT* sample, a BIT* edge or vertex
-// expansion, a LazyPRM* roadmap step); `time_budget` is a wall-clock safety cap only, and a
+// termination-condition evaluation per iteration: an RRT* sample or a LazyPRM*
+// roadmap step); `time_budget` is a wall-clock safety cap only, and a
 // search it cuts short is reported (`time_capped`) because its route then depends on the
 // machine. OMPL's RNG is seeded with `seed` before every search. "prm_star" is OMPL's LazyPRM*
 // (PRM*'s asymptotically optimal roadmap with lazy edge checks): OMPL's PRM* checks for a

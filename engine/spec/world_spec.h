@@ -333,7 +333,7 @@ struct PlannerSpec {
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("kind", &kind, check::OneOf{"none", "rrt_star", "bit_star", "prm_star"});
+    a->Visit("kind", &kind, check::OneOf{"none", "rrt_star", "prm_star"});
     a->Visit("iterations", &iterations, check::InRange{1, 10000000});
     a->Visit("time_budget", &time_budget, check::Positive{});
     a->Visit("clearance_margin", &clearance_margin, check::Positive{});
