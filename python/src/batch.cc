@@ -1,6 +1,7 @@
 // auvsim._BatchStepper: steps many simulations one control period each in C++ threads with the
 // GIL released, and gathers their states as batched arrays (what VectorEnv is built on).
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -153,9 +154,11 @@ class BatchStepper {
     std::vector<std::string> errors(n);
     {
       py::gil_scoped_release release;
-      const int threads = pool_.threads();
-      pool_.Run([&](int k) {
-        for (py::ssize_t i = n * k / threads; i < n * (k + 1) / threads; ++i) {
+      // Threads take the next simulation as they come free: steps differ in cost (clearance
+      // queries near obstacles, a fresh episode), and fixed halves left one thread waiting.
+      std::atomic<py::ssize_t> next{0};
+      pool_.Run([&](int) {
+        for (py::ssize_t i = next++; i < n; i = next++) {
           try {
             sims[i]->sim().Step(Eigen::Map<const Eigen::VectorXd>(c + i * inputs, inputs));
           } catch (const std::exception& e) {
