@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -154,7 +155,6 @@ void Simulation::Step() {
   ControlResult result;
   try {
     result = controller_->Compute(request_);
-    RecordRoute(result.route);
     for (const std::string& line : controller_->DrainLog()) LogLine(line);
     if (result.command.size() != num_inputs() || !result.command.allFinite()) {
       throw std::runtime_error("controller returned a non-finite or wrongly sized command");
@@ -163,12 +163,7 @@ void Simulation::Step() {
     Fault(std::string("internal failure: ") + e.what());
     return;
   }
-  if (!result.abort_mission.empty()) {
-    Abort(result.abort_mission);
-  } else {
-    Advance(result.command, &result);
-  }
-  last_result_ = std::move(result);
+  Apply(std::move(result));
 }
 
 void Simulation::Step(const Eigen::VectorXd& command) {
@@ -188,8 +183,19 @@ void Simulation::Step(const ControlResult& result) {
   if (!command.allFinite()) {
     throw std::invalid_argument("Simulation::Step: the command has a non-finite value");
   }
-  Advance(command, &result);
-  last_result_ = result;
+  Apply(result);
+}
+
+// A result from the built-in controller or handed in: its route is recorded, then the mission
+// is aborted or the command applied for one period.
+void Simulation::Apply(ControlResult result) {
+  RecordRoute(result.route);
+  if (!result.abort_mission.empty()) {
+    Abort(result.abort_mission);
+  } else {
+    Advance(result.command, &result);
+  }
+  last_result_ = std::move(result);
 }
 
 void Simulation::Advance(const Eigen::VectorXd& command, const ControlResult* result) {
@@ -253,7 +259,7 @@ void Simulation::Interrupt() {
   LogLine("interrupted: stopping with the files written so far");
 }
 
-// A route planned now (it is recorded even when the controller then aborts).
+// A route planned now (recorded even when the mission is then aborted).
 void Simulation::RecordRoute(const std::vector<RouteWaypoint>& route) {
   if (!options_.record || route.empty()) return;
   routed_ = true;
@@ -261,7 +267,7 @@ void Simulation::RecordRoute(const std::vector<RouteWaypoint>& route) {
     const RouteWaypoint& w = route[i];
     const double row[] = {time(),         static_cast<double>(i), w.position.x(),
                           w.position.y(), w.position.z(),         w.heading};
-    AppendCsvRow(&route_csv_, row, 6);
+    AppendCsvRow(&route_csv_, row, std::size(row));
   }
 }
 

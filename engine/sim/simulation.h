@@ -69,7 +69,8 @@ class Simulation {
   // Throws std::invalid_argument for a wrong size or a non-finite value, std::logic_error when
   // done(); nothing changes then.
   void Step(const Eigen::VectorXd& command);
-  // Like Step(command), recording the plan and constraints that came with it.
+  // Like Step(command), recording the plan, constraints and route that came with it; a result
+  // that aborts the mission ends the run instead (stop_reason "aborted").
   void Step(const ControlResult& result);
   // Steps with the built-in controller until time() >= t or done().
   void AdvanceTo(double t);
@@ -127,8 +128,9 @@ class Simulation {
   void TrackingSample(double t);
   bool GoalCheck(double t);
   void LogLine(const std::string& text);
-  void Abort(const std::string& reason);
-  void RecordRoute(const std::vector<RouteWaypoint>& route);  // the controller gave up the mission
+  void Apply(ControlResult result);
+  void Abort(const std::string& reason);  // the controller gave up the mission
+  void RecordRoute(const std::vector<RouteWaypoint>& route);
 
   const World& world_;
   std::unique_ptr<Controller> controller_;

@@ -173,6 +173,38 @@ TEST(SimulationTest, ControllerFailureIsAFault) {
   EXPECT_NE(sim.log().find("fault"), std::string::npos);
 }
 
+// A result that carries a route and gives up the mission: the route goes to route.csv and the
+// run ends as aborted, whether the built-in controller returned it or it was handed in.
+TEST(SimulationTest, AbortingResultRecordsItsRouteAndEndsTheRun) {
+  ControlResult aborting;
+  aborting.command = Command(1.0);
+  aborting.route = {{Vec3(0, 0, 5), 0.0}, {Vec3(10, 2, 5), 0.2}};
+  aborting.abort_mission = "no route: the goal is enclosed";
+  class AbortingController : public Controller {
+   public:
+    explicit AbortingController(ControlResult r) : result_(std::move(r)) {}
+    ControlResult Compute(const ControlRequest&) override { return result_; }
+
+   private:
+    ControlResult result_;
+  };
+  const World world = MakeWorld();
+  Simulation built_in(world, std::make_unique<AbortingController>(aborting));
+  built_in.Step();
+  Simulation handed_in(world);
+  handed_in.Step(aborting);
+  for (Simulation* sim : {&built_in, &handed_in}) {
+    EXPECT_TRUE(sim->done());
+    EXPECT_EQ(sim->time(), 0.0);  // the command was not applied
+    ASSERT_TRUE(sim->routed());
+    EXPECT_EQ(sim->route_csv(), "t,index,x,y,z,psi\n0,0,0,0,5,0\n0,1,10,2,5,0.2\n");
+    const RunMetrics& m = sim->Finish();
+    EXPECT_EQ(m.stop_reason, "aborted");
+    EXPECT_EQ(m.abort_reason, "no route: the goal is enclosed");
+    EXPECT_NE(sim->log().find("mission aborted: no route"), std::string::npos);
+  }
+}
+
 TEST(SimulationTest, InterruptEndsTheRunAsInterrupted) {
   const World world = MakeWorld();
   Simulation sim(world);
