@@ -36,7 +36,7 @@ auvsim_room_tests(engine_tests
 auvsim_room_tests(control_tests
   DIRS control/gp control/gp_mpc control/models control/mpc control/obstacles control/planning
        control/qp
-  LINK auvsim_control)
+  LINK auvsim_control auvsim_test_support)
 auvsim_room_tests(render_tests DIRS render LINK auvsim_render auvsim_test_support)
 auvsim_room_tests(sweep_tests DIRS sweep LINK auvsim_sweep)
 auvsim_room_tests(app_tests DIRS app LINK auvsim_app)

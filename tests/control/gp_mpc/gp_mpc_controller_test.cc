@@ -22,6 +22,7 @@
 #include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
+#include "tests/support/run_fixture.h"
 
 namespace auvsim {
 namespace {
@@ -171,8 +172,7 @@ TEST(GpMpcControllerTest, TrainsInRunSolvesAndReportsGpMetrics) {
 
 TEST(GpMpcControllerTest, LoadsAModelFileAndRejectsUnusableOnes) {
   const World trained = LoadWorld("worlds/gp/static_c_current_gp_mpc.yaml", kSmallGp);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gp_mpc_test";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = testing::FreshTestDir();
   const std::string good = (dir / "horizontal.gp").string();
   SaveGpModel(TrainResidualModel(trained, trained.spec.controller.gp), good);
 
@@ -327,8 +327,7 @@ TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeas
   GpTrainingOptions options;
   options.inducing_points = 20;
   options.fit.restarts = 1;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gp_mpc_fallback";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = testing::FreshTestDir();
   const std::string file = (dir / "push.gp").string();
   SaveGpModel(TrainGpModel(z, d, layout.input_names, layout.output_names, options), file);
 

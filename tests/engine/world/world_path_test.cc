@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/support/run_fixture.h"
+
 namespace auvsim {
 namespace {
 
@@ -16,8 +18,8 @@ namespace fs = std::filesystem;
 class WorldPathTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "auvsim_world_path_test";
-    fs::remove_all(dir_);
+    // One folder per test: ctest runs the tests of this fixture in parallel.
+    dir_ = testing::FreshTestDir();
     fs::create_directories(dir_ / "worlds");
     world_file_ = dir_ / "worlds" / "w.yaml";
     std::ofstream(world_file_) << "name: w\n";
