@@ -46,6 +46,10 @@ std::string EglErrorName(EGLint error) {
   return hex;
 }
 
+[[noreturn]] void FailEgl(const std::string& call) {
+  throw GlContextError("egl: " + call + " failed: " + EglErrorName(eglGetError()));
+}
+
 bool HasExtension(const char* extensions, const char* name) {
   if (!extensions) return false;
   const size_t n = std::strlen(name);
@@ -55,9 +59,15 @@ bool HasExtension(const char* extensions, const char* name) {
   return false;
 }
 
-class EglContext final : public GlContext {
- public:
-  EglContext() {
+// The process's surfaceless display, initialized at the first context and never terminated.
+// Every eglGetPlatformDisplayEXT call for this platform returns the same display and
+// eglTerminate is not reference-counted, so terminating it along with one context would leave
+// every other EglContext unable to become current (EGL_BAD_DISPLAY). Staying initialized also
+// keeps Mesa's DRI driver loaded: the last eglTerminate unloads it, and what the driver still
+// holds in its globals is then reported by LeakSanitizer as leaks from an unknown module.
+// A failed initialization throws and is retried by the next context.
+EGLDisplay SurfacelessDisplay() {
+  static const EGLDisplay display = [] {
     // Client extensions (EGL_NO_DISPLAY): the platform must be there before a display exists.
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!HasExtension(client, "EGL_MESA_platform_surfaceless")) {
@@ -67,15 +77,24 @@ class EglContext final : public GlContext {
     const auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!get_display) throw GlContextError("egl: eglGetPlatformDisplayEXT not found");
-    display_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display_ == EGL_NO_DISPLAY) Fail("eglGetPlatformDisplayEXT(surfaceless)");
+    const EGLDisplay d = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (d == EGL_NO_DISPLAY) FailEgl("eglGetPlatformDisplayEXT(surfaceless)");
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(display_, &major, &minor)) Fail("eglInitialize");
+    if (!eglInitialize(d, &major, &minor)) FailEgl("eglInitialize");
+    if (!HasExtension(eglQueryString(d, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
+      eglTerminate(d);
+      throw GlContextError("egl: EGL_KHR_surfaceless_context not offered by the display");
+    }
+    return d;
+  }();
+  return display;
+}
+
+class EglContext final : public GlContext {
+ public:
+  EglContext() : display_(SurfacelessDisplay()) {
     try {
-      if (!HasExtension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
-        throw GlContextError("egl: EGL_KHR_surfaceless_context not offered by the display");
-      }
-      if (!eglBindAPI(EGL_OPENGL_API)) Fail("eglBindAPI(EGL_OPENGL_API)");
+      if (!eglBindAPI(EGL_OPENGL_API)) FailEgl("eglBindAPI(EGL_OPENGL_API)");
       // No surface type required (EGL_SURFACE_TYPE defaults to EGL_WINDOW_BIT, which the
       // surfaceless platform has none of): the context never gets a surface.
       const EGLint config_attributes[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
@@ -83,7 +102,7 @@ class EglContext final : public GlContext {
       EGLConfig config = nullptr;
       EGLint configs = 0;
       if (!eglChooseConfig(display_, config_attributes, &config, 1, &configs) || configs < 1) {
-        Fail("eglChooseConfig(EGL_OPENGL_BIT)");
+        FailEgl("eglChooseConfig(EGL_OPENGL_BIT)");
       }
       const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
                                            3,
@@ -93,7 +112,7 @@ class EglContext final : public GlContext {
                                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                            EGL_NONE};
       context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attributes);
-      if (context_ == EGL_NO_CONTEXT) Fail("eglCreateContext(core 3.3)");
+      if (context_ == EGL_NO_CONTEXT) FailEgl("eglCreateContext(core 3.3)");
       MakeCurrent();
       QueryStrings();
     } catch (...) {
@@ -105,25 +124,24 @@ class EglContext final : public GlContext {
 
   void MakeCurrent() override {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
-      Fail("eglMakeCurrent(no surface)");
+      FailEgl("eglMakeCurrent(no surface)");
     }
   }
   std::string backend() const override { return "egl"; }
 
  private:
-  [[noreturn]] static void Fail(const std::string& call) {
-    throw GlContextError("egl: " + call + " failed: " + EglErrorName(eglGetError()));
-  }
+  // Unbinds the context only if it is this thread's current one: another EglContext current
+  // here stays current.
   void Release() {
-    if (display_ == EGL_NO_DISPLAY) return;
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
-    display_ = EGL_NO_DISPLAY;
+    if (context_ == EGL_NO_CONTEXT) return;
+    if (eglGetCurrentContext() == context_) {
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    eglDestroyContext(display_, context_);
     context_ = EGL_NO_CONTEXT;
   }
 
-  EGLDisplay display_ = EGL_NO_DISPLAY;
+  const EGLDisplay display_;
   EGLContext context_ = EGL_NO_CONTEXT;
 };
 

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "render/gl_drawer.h"
+
 namespace auvsim {
 namespace {
 
@@ -15,6 +17,17 @@ TEST(GlContext, EglSurfacelessRunsOnLlvmpipe) {
   const auto context = CreateGlContext("egl");
   EXPECT_EQ(context->backend(), "egl");
   EXPECT_THAT(context->renderer(), HasSubstr("llvmpipe"));
+}
+
+// EGL contexts share the process's one surfaceless display: closing one must leave the others
+// usable (an eglTerminate per context made the survivor fail with EGL_BAD_DISPLAY).
+TEST(GlContext, EglContextOutlivesAnotherOne) {
+  auto first = CreateGlContext("egl");
+  const auto second = CreateGlContext("egl");
+  first.reset();
+  EXPECT_NO_THROW(second->MakeCurrent());
+  EXPECT_NO_THROW(GlDrawer(*second, 8, 8, /*msaa_samples=*/0));  // compiles and links shaders
+  EXPECT_NO_THROW(CreateGlContext("egl")->MakeCurrent());
 }
 
 TEST(GlContext, AutoPrefersEgl) {
