@@ -15,6 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
+using ::testing::ThrowsMessage;
 
 std::string ReadAll(const fs::path& file) {
   std::ifstream in(file);
@@ -84,22 +85,14 @@ TEST(RunReport, EmbedsTheVideoWhenThereIsOne) {
 
 TEST(RunReport, MissingOrMalformedMetricsIsAReportErrorAndWritesNothing) {
   const fs::path dir = MakeRunFolder();
+  const World world = testing::MakeTestWorld();
+  const auto write = [&] { WriteRunReport(dir, world); };
   fs::remove(dir / run_schema::kMetricsFile);
-  try {
-    WriteRunReport(dir, testing::MakeTestWorld());
-    ADD_FAILURE() << "expected ReportError";
-  } catch (const ReportError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("metrics.json: missing"));
-  }
+  EXPECT_THAT(write, ThrowsMessage<ReportError>(HasSubstr("metrics.json: missing")));
   testing::WriteFile(dir / run_schema::kMetricsFile, "{\"world\": ");
-  try {
-    WriteRunReport(dir, testing::MakeTestWorld());
-    ADD_FAILURE() << "expected ReportError";
-  } catch (const ReportError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("metrics.json: byte 11"));
-  }
+  EXPECT_THAT(write, ThrowsMessage<ReportError>(HasSubstr("metrics.json: byte 11")));
   testing::WriteFile(dir / run_schema::kMetricsFile, "[1, 2]");
-  EXPECT_THROW(WriteRunReport(dir, testing::MakeTestWorld()), ReportError);
+  EXPECT_THROW(write(), ReportError);
   EXPECT_FALSE(fs::exists(dir / "report.html"));
 }
 
