@@ -227,11 +227,12 @@ void SceneBuilder::AddVehicle(const VehicleState& state, const Eigen::VectorXd& 
                               Scene* scene) const {
   const Eigen::Affine3d body = Pose(state.position, state.euler);
   scene->meshes.push_back({primitives_.hull, body, kHullColor, Material::kLit});
-  double rudder = 0.0, stern = 0.0;
+  double rudder = 0.0, stern = 0.0, thrust = 0.0;
   const std::vector<std::string>& names = record_.trajectory.input_names;
   for (size_t k = 0; k < names.size() && k < static_cast<size_t>(inputs.size()); ++k) {
     if (names[k] == "rudder") rudder = inputs[k];
     if (names[k] == "stern") stern = inputs[k];
+    if (names[k] == "thrust" || names[k] == "tau_x") thrust = inputs[k];
   }
   for (FinPlacement placement : kAllFins) {
     const bool is_rudder =
@@ -239,10 +240,6 @@ void SceneBuilder::AddVehicle(const VehicleState& state, const Eigen::VectorXd& 
     const Eigen::Isometry3d fin = FinPose(geometry_, placement, is_rudder ? rudder : stern);
     scene->meshes.push_back(
         {primitives_.fin, body * Eigen::Affine3d(fin.matrix()), kFinColor, Material::kLit});
-  }
-  double thrust = 0.0;
-  for (size_t k = 0; k < names.size() && k < static_cast<size_t>(inputs.size()); ++k) {
-    if (names[k] == "thrust" || names[k] == "tau_x") thrust = inputs[k];
   }
   const double tail_x = geometry_.cb_from_nose - geometry_.profile.Length();
   const double spin = 2.0 * std::numbers::pi * kPropellerTurnsPerSecond * scene->time *
