@@ -16,6 +16,8 @@ scripts/build.sh
 ctest --preset release -j"$jobs"
 
 echo "== ASan + UBSan build and unit tests"
+# The asan preset keeps -O2 but only line tables (-g1): sanitizer reports still name file:line,
+# and the build is about a fifth faster than with full debug information.
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
