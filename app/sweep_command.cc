@@ -38,8 +38,7 @@ int Execute(const SweepDir& dir, const CommandLine& cl, const std::atomic<bool>&
                          : "",
         s.wall_s, s.interrupted ? " (interrupted: `auvsim sweep resume` continues)" : "");
   }
-  const int code = ExitCodeOf(s);
-  return s.busy_elsewhere > 0 && code == kExitOk ? kExitOk : code;
+  return ExitCodeOf(s);
 }
 
 // The array task's share: its chunk, run one after another unless it has several CPUs. Runs
