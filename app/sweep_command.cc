@@ -21,14 +21,21 @@ int ExitCodeOf(const ExecutionSummary& s) {
   return kExitOk;
 }
 
-int Execute(const SweepDir& dir, const CommandLine& cl, const std::atomic<bool>& stop_requested) {
+// The local executor as the command line sets it up; -j overrides `default_jobs`.
+LocalExecutorOptions LocalOptions(const CommandLine& cl, const std::atomic<bool>& stop_requested,
+                                  int default_jobs) {
   LocalExecutorOptions options;
   options.program = CurrentExecutable();
-  options.jobs =
-      cl.jobs.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  options.jobs = cl.jobs.value_or(default_jobs);
   options.quiet = cl.quiet;
   options.stop_requested = &stop_requested;
-  const ExecutionSummary s = RunSweepLocally(dir, options);
+  return options;
+}
+
+int Execute(const SweepDir& dir, const CommandLine& cl, const std::atomic<bool>& stop_requested) {
+  const ExecutionSummary s = RunSweepLocally(
+      dir, LocalOptions(cl, stop_requested,
+                        static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
   if (!cl.quiet) {
     std::printf(
         "sweep %s: %zu run(s): %zu done before, %zu succeeded, %zu failed, %zu incomplete%s "
@@ -44,11 +51,7 @@ int Execute(const SweepDir& dir, const CommandLine& cl, const std::atomic<bool>&
 // The array task's share: its chunk, run one after another unless it has several CPUs. Runs
 // that fail are recorded as failed; the task itself fails only when a run was left incomplete.
 int RunChunk(const SweepDir& dir, const CommandLine& cl, const std::atomic<bool>& stop_requested) {
-  LocalExecutorOptions options;
-  options.program = CurrentExecutable();
-  options.jobs = cl.jobs.value_or(1);
-  options.quiet = cl.quiet;
-  options.stop_requested = &stop_requested;
+  LocalExecutorOptions options = LocalOptions(cl, stop_requested, 1);
   options.only = ChunkIndices(dir.manifest.runs.size(), *cl.slurm.chunk, *cl.slurm.chunk_size);
   if (options.only.empty()) return kExitOk;
   const ExecutionSummary s = RunSweepLocally(dir, options);
