@@ -1,8 +1,8 @@
 #include "sweep/manifest_csv.h"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include "engine/record/file_text.h"
 
 namespace auvsim {
 
@@ -122,11 +122,9 @@ Manifest ManifestFromCsv(const std::string& text, const std::string& display_nam
 }
 
 Manifest ReadManifest(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  std::stringstream text;
-  text << in.rdbuf();
-  return ManifestFromCsv(text.str(), file.string());
+  const std::optional<std::string> text = ReadFileText(file);
+  if (!text) throw std::runtime_error("cannot read " + file.string());
+  return ManifestFromCsv(*text, file.string());
 }
 
 }  // namespace auvsim

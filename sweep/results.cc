@@ -1,12 +1,11 @@
 #include "sweep/results.h"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
+#include "engine/record/file_text.h"
 #include "engine/record/run_schema.h"
 #include "engine/spec/scalar_parse.h"
 #include "sweep/manifest_csv.h"
@@ -53,14 +52,6 @@ void Flatten(const Json& j, const std::string& prefix, ResultRow* row,
   }
 }
 
-std::optional<std::string> ReadText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 Json QuantilesJson(const Quantiles& q) {
   return Json{{"n", q.n},     {"min", q.min}, {"p05", q.p05}, {"p25", q.p25},  {"median", q.median},
               {"p75", q.p75}, {"p95", q.p95}, {"max", q.max}, {"mean", q.mean}};
@@ -104,7 +95,7 @@ ResultTable CollectResults(const SweepDir& dir) {
     row.state = status.state;
     row.reason = status.reason;
     if (status.state == RunState::kSucceeded || status.state == RunState::kFailed) {
-      const auto text = ReadText(dir.RunDir(run.id) / run_schema::kMetricsFile);
+      const auto text = ReadFileText(dir.RunDir(run.id) / run_schema::kMetricsFile);
       const Json j = Json::parse(text.value_or(""), nullptr, false);
       if (j.is_object()) Flatten(j, "", &row, &table.metric_columns, &known);
     }

@@ -8,11 +8,11 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "engine/record/atomic_file.h"
+#include "engine/record/file_text.h"
 
 extern char** environ;
 
@@ -100,10 +100,9 @@ std::string Submit(const std::vector<std::string>& argv) {
 
 // DIR/slurm/jobs.json: one entry per submission; an empty array when absent or unreadable.
 nlohmann::ordered_json ReadJobs(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) return nlohmann::ordered_json::array();
-  auto jobs = nlohmann::ordered_json::parse(std::string(std::istreambuf_iterator<char>(in), {}),
-                                            nullptr, false);
+  const std::optional<std::string> text = ReadFileText(file);
+  if (!text) return nlohmann::ordered_json::array();
+  auto jobs = nlohmann::ordered_json::parse(*text, nullptr, false);
   return jobs.is_array() ? jobs : nlohmann::ordered_json::array();
 }
 

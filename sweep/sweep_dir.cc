@@ -6,11 +6,10 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "engine/record/atomic_file.h"
+#include "engine/record/file_text.h"
 #include "engine/record/run_schema.h"
 #include "sweep/manifest_csv.h"
 
@@ -22,14 +21,6 @@ using Json = nlohmann::ordered_json;
 
 constexpr const char* kSweepJson = "sweep.json";
 constexpr const char* kManifestCsv = "manifest.csv";
-
-std::optional<std::string> ReadIfExists(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 }  // namespace
 
@@ -55,7 +46,7 @@ SweepDir CreateSweepDir(const fs::path& root, const SweepSpec& spec, const Manif
   dir.render = spec.render;
   dir.manifest = manifest;
   const std::string csv = ManifestToCsv(manifest);
-  if (const auto existing = ReadIfExists(root / kManifestCsv)) {
+  if (const auto existing = ReadFileText(root / kManifestCsv)) {
     if (*existing != csv) {
       throw SweepDirError(root.string() +
                           " holds a different sweep (its manifest.csv differs); "
@@ -84,7 +75,7 @@ SweepDir CreateSweepDir(const fs::path& root, const SweepSpec& spec, const Manif
 }
 
 SweepDir OpenSweepDir(const fs::path& root) {
-  const auto text = ReadIfExists(root / kSweepJson);
+  const auto text = ReadFileText(root / kSweepJson);
   if (!text || !fs::exists(root / kManifestCsv)) {
     throw SweepDirError(root.string() + " is not a sweep folder (no sweep.json and manifest.csv)");
   }
@@ -131,7 +122,7 @@ bool MetricsMarkDone(const std::string& metrics_json, std::string* failure_reaso
 
 RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id) {
   RunStatus status;
-  if (const auto metrics = ReadIfExists(dir.RunDir(id) / run_schema::kMetricsFile)) {
+  if (const auto metrics = ReadFileText(dir.RunDir(id) / run_schema::kMetricsFile)) {
     if (MetricsMarkDone(*metrics, &status.reason)) {
       status.state = status.reason.empty() ? RunState::kSucceeded : RunState::kFailed;
       return status;
@@ -142,7 +133,7 @@ RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id) {
     status.state = RunState::kRunning;
     return status;
   }
-  if (const auto exit_text = ReadIfExists(dir.ExitFile(id))) {
+  if (const auto exit_text = ReadFileText(dir.ExitFile(id))) {
     std::string code = *exit_text;
     while (!code.empty() && (code.back() == '\n' || code.back() == ' ')) code.pop_back();
     status.reason =
