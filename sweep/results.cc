@@ -5,8 +5,6 @@
 #include <set>
 #include <stdexcept>
 
-#include "engine/record/file_text.h"
-#include "engine/record/run_schema.h"
 #include "engine/spec/scalar_parse.h"
 #include "sweep/manifest_csv.h"
 
@@ -91,14 +89,11 @@ ResultTable CollectResults(const SweepDir& dir) {
     ResultRow row;
     row.id = run.id;
     row.overrides = run.values;
-    const RunStatus status = ReadRunStatus(dir, run.id);
+    Json metrics;  // set for done runs only, and then an object
+    const RunStatus status = ReadRunStatus(dir, run.id, &metrics);
     row.state = status.state;
     row.reason = status.reason;
-    if (status.state == RunState::kSucceeded || status.state == RunState::kFailed) {
-      const auto text = ReadFileText(dir.RunDir(run.id) / run_schema::kMetricsFile);
-      const Json j = Json::parse(text.value_or(""), nullptr, false);
-      if (j.is_object()) Flatten(j, "", &row, &table.metric_columns, &known);
-    }
+    if (metrics.is_object()) Flatten(metrics, "", &row, &table.metric_columns, &known);
     table.rows.push_back(std::move(row));
   }
   return table;

@@ -22,6 +22,29 @@ using Json = nlohmann::ordered_json;
 constexpr const char* kSweepJson = "sweep.json";
 constexpr const char* kManifestCsv = "manifest.csv";
 
+// MetricsMarkDone on metrics.json already parsed.
+bool MarkDone(const Json& j, std::string* failure_reason) {
+  if (!j.is_object() || !j.contains("stop_reason")) return false;
+  if (j["stop_reason"] == "interrupted") return false;  // stopped by Ctrl-C: to be redone
+  failure_reason->clear();
+  if (j.contains("fault") && j["fault"].is_object()) {
+    *failure_reason = "fault: " + j["fault"].value("what", std::string());
+  } else if (j.value("collisions", 0) > 0) {
+    *failure_reason = "collision";
+  } else if (j.contains("goal_reached") && j["goal_reached"].is_boolean() &&
+             !j["goal_reached"].get<bool>()) {
+    *failure_reason = "goal not reached";
+  } else if (j.contains("expectations") && j["expectations"].is_object()) {
+    for (const auto& [name, e] : j["expectations"].items()) {
+      if (e.is_object() && !e.value("ok", false)) {
+        *failure_reason = "expectation: " + name;
+        break;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* RunStateName(RunState state) {
@@ -98,33 +121,16 @@ SweepDir OpenSweepDir(const fs::path& root) {
 }
 
 bool MetricsMarkDone(const std::string& metrics_json, std::string* failure_reason) {
-  const Json j = Json::parse(metrics_json, nullptr, /*allow_exceptions=*/false);
-  if (!j.is_object() || !j.contains("stop_reason")) return false;
-  if (j["stop_reason"] == "interrupted") return false;  // stopped by Ctrl-C: to be redone
-  failure_reason->clear();
-  if (j.contains("fault") && j["fault"].is_object()) {
-    *failure_reason = "fault: " + j["fault"].value("what", std::string());
-  } else if (j.value("collisions", 0) > 0) {
-    *failure_reason = "collision";
-  } else if (j.contains("goal_reached") && j["goal_reached"].is_boolean() &&
-             !j["goal_reached"].get<bool>()) {
-    *failure_reason = "goal not reached";
-  } else if (j.contains("expectations") && j["expectations"].is_object()) {
-    for (const auto& [name, e] : j["expectations"].items()) {
-      if (e.is_object() && !e.value("ok", false)) {
-        *failure_reason = "expectation: " + name;
-        break;
-      }
-    }
-  }
-  return true;
+  return MarkDone(Json::parse(metrics_json, nullptr, /*allow_exceptions=*/false), failure_reason);
 }
 
-RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id) {
+RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id, Json* metrics) {
   RunStatus status;
-  if (const auto metrics = ReadFileText(dir.RunDir(id) / run_schema::kMetricsFile)) {
-    if (MetricsMarkDone(*metrics, &status.reason)) {
+  if (const auto text = ReadFileText(dir.RunDir(id) / run_schema::kMetricsFile)) {
+    Json j = Json::parse(*text, nullptr, /*allow_exceptions=*/false);
+    if (MarkDone(j, &status.reason)) {
       status.state = status.reason.empty() ? RunState::kSucceeded : RunState::kFailed;
+      if (metrics) *metrics = std::move(j);
       return status;
     }
   }

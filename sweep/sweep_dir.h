@@ -8,6 +8,7 @@
 // A run is done when its metrics.json is complete and not from an interrupted run.
 
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -59,8 +60,10 @@ struct RunStatus {
 };
 
 // From the run folder and its lock. Done runs (succeeded or failed) have a complete
-// metrics.json; a run whose lock is held is running.
-RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id);
+// metrics.json; a run whose lock is held is running. With `metrics`, a done run's metrics.json
+// is handed back parsed, so its reader (the results) need not read the file again.
+RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id,
+                        nlohmann::ordered_json* metrics = nullptr);
 // Whether a metrics.json text marks a finished run, and its failure reason ("" = success).
 bool MetricsMarkDone(const std::string& metrics_json, std::string* failure_reason);
 
