@@ -210,19 +210,19 @@ SlurmSubmission SubmitToSlurm(const SweepDir& dir, const SlurmSubmitOptions& opt
   s.report_argv = {options.sbatch, "--parsable", "--job-name=auvsim-sweep-report",
                    "--output=" + (fs::absolute(slurm) / "report-%j.out").string()};
   CommonOptions(options, &s.report_argv);
+  for (const std::string& a : {report_script.string(), options.program.string(), root.string()}) {
+    s.report_argv.push_back(a);
+  }
+  // The report waits for the array; its id is known only once the array is submitted.
+  const auto depend_on = [&s](const std::string& array_job) {
+    s.report_argv.insert(s.report_argv.begin() + 2, "--dependency=afterany:" + array_job);
+  };
   if (options.dry_run || s.tasks.empty()) {
-    if (!s.tasks.empty())
-      s.report_argv.insert(s.report_argv.begin() + 2, "--dependency=afterany:<array job>");
-    s.report_argv.push_back(report_script.string());
-    s.report_argv.push_back(options.program.string());
-    s.report_argv.push_back(root.string());
+    if (!s.tasks.empty()) depend_on("<array job>");
     return s;
   }
   s.array_job_id = Submit(s.array_argv);
-  s.report_argv.insert(s.report_argv.begin() + 2, "--dependency=afterany:" + s.array_job_id);
-  s.report_argv.push_back(report_script.string());
-  s.report_argv.push_back(options.program.string());
-  s.report_argv.push_back(root.string());
+  depend_on(s.array_job_id);
   s.report_job_id = Submit(s.report_argv);
 
   // The jobs of every submission, for status and resume.
