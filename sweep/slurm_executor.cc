@@ -246,31 +246,24 @@ std::vector<std::string> SlurmQueueState(const SweepDir& dir) {
     }
   }
   std::vector<std::string> lines;
+  // The non-blank output lines of a command that succeeded, each prefixed with its name.
+  auto add_lines_of = [&lines](const std::vector<std::string>& argv) {
+    const Captured c = RunCapture(argv);
+    if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0) return;
+    size_t start = 0;
+    while (start < c.out.size()) {
+      const size_t end = c.out.find('\n', start);
+      const std::string line =
+          Trimmed(c.out.substr(start, end == std::string::npos ? end : end - start));
+      if (!line.empty()) lines.push_back(argv[0] + ": " + line);
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+  };
   try {
-    const Captured q =
-        RunCapture({"squeue", "--noheader", "--array", "--jobs=" + ids, "--format=%i %j %T %R"});
-    if (WIFEXITED(q.status) && WEXITSTATUS(q.status) == 0) {
-      size_t start = 0;
-      while (start < q.out.size()) {
-        const size_t end = q.out.find('\n', start);
-        const std::string line = q.out.substr(start, end == std::string::npos ? end : end - start);
-        if (!Trimmed(line).empty()) lines.push_back("squeue: " + Trimmed(line));
-        if (end == std::string::npos) break;
-        start = end + 1;
-      }
-    }
-    const Captured a = RunCapture({"sacct", "--noheader", "--parsable2", "--allocations",
-                                   "--jobs=" + ids, "--format=JobID,JobName,State,ExitCode"});
-    if (WIFEXITED(a.status) && WEXITSTATUS(a.status) == 0) {
-      size_t start = 0;
-      while (start < a.out.size()) {
-        const size_t end = a.out.find('\n', start);
-        const std::string line = a.out.substr(start, end == std::string::npos ? end : end - start);
-        if (!Trimmed(line).empty()) lines.push_back("sacct: " + Trimmed(line));
-        if (end == std::string::npos) break;
-        start = end + 1;
-      }
-    }
+    add_lines_of({"squeue", "--noheader", "--array", "--jobs=" + ids, "--format=%i %j %T %R"});
+    add_lines_of({"sacct", "--noheader", "--parsable2", "--allocations", "--jobs=" + ids,
+                  "--format=JobID,JobName,State,ExitCode"});
   } catch (const std::exception&) {
     // No Slurm commands here: the run folders alone give the status.
   }
