@@ -2,10 +2,10 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <deque>
@@ -16,8 +16,7 @@
 
 #include "engine/record/atomic_file.h"
 #include "engine/record/run_schema.h"
-
-extern char** environ;
+#include "sweep/child_process.h"
 
 namespace auvsim {
 namespace {
@@ -35,22 +34,18 @@ struct Child {
   RunLock lock;
 };
 
+// Starts a run with its stdout and stderr into `log` (truncated).
 pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) {
-    throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(error));
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot open " + log.string() + ": " + std::strerror(errno));
+  try {
+    const pid_t pid = SpawnProcess(args, fd, /*search_path=*/false);
+    ::close(fd);
+    return pid;
+  } catch (...) {
+    ::close(fd);
+    throw;
   }
-  return pid;
 }
 
 std::string DescribeExit(int status) {

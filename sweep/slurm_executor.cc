@@ -1,7 +1,6 @@
 #include "sweep/slurm_executor.h"
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/statfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,8 +12,7 @@
 
 #include "engine/record/atomic_file.h"
 #include "engine/record/file_text.h"
-
-extern char** environ;
+#include "sweep/child_process.h"
 
 namespace auvsim {
 namespace {
@@ -42,23 +40,16 @@ Captured RunCapture(const std::vector<std::string>& args) {
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
     throw std::runtime_error("pipe: " + std::string(strerror(errno)));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 2);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
   pid_t pid = -1;
-  const int error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  try {
+    pid = SpawnProcess(args, pipe_fds[1], /*search_path=*/true);
+  } catch (...) {
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    throw;
+  }
   ::close(pipe_fds[1]);
   Captured result;
-  if (error != 0) {
-    ::close(pipe_fds[0]);
-    throw std::runtime_error("cannot run " + args[0] + ": " + std::strerror(error));
-  }
   char buffer[4096];
   for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0;)
     result.out.append(buffer, n);
