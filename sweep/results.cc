@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "engine/record/metrics.h"
 #include "engine/spec/scalar_parse.h"
 #include "sweep/manifest_csv.h"
 
@@ -23,15 +24,10 @@ const std::vector<std::pair<std::string, std::string>> kQuantileMetrics = {
     {"wall_time_s", "wall_time_s"},
 };
 
-void Flatten(const Json& j, const std::string& prefix, ResultRow* row,
-             std::vector<std::string>* columns, std::set<std::string>* known) {
-  for (const auto& [key, value] : j.items()) {
-    const std::string name = prefix.empty() ? key : prefix + "." + key;
-    if (value.is_object()) {
-      Flatten(value, name, row, columns, known);
-      continue;
-    }
-    if (value.is_array()) continue;
+// The metric cells of `row` from its metrics.json; new columns are appended to `columns`.
+void AddMetrics(const Json& metrics, ResultRow* row, std::vector<std::string>* columns,
+                std::set<std::string>* known) {
+  ForEachMetricScalar(metrics, [&](const std::string& name, const Json& value) {
     std::string cell;
     if (value.is_boolean()) {
       cell = value.get<bool>() ? "true" : "false";
@@ -47,7 +43,7 @@ void Flatten(const Json& j, const std::string& prefix, ResultRow* row,
     }
     row->metrics[name] = cell;
     if (known->insert(name).second) columns->push_back(name);
-  }
+  });
 }
 
 Json QuantilesJson(const Quantiles& q) {
@@ -93,7 +89,7 @@ ResultTable CollectResults(const SweepDir& dir) {
     const RunStatus status = ReadRunStatus(dir, run.id, &metrics);
     row.state = status.state;
     row.reason = status.reason;
-    if (metrics.is_object()) Flatten(metrics, "", &row, &table.metric_columns, &known);
+    if (metrics.is_object()) AddMetrics(metrics, &row, &table.metric_columns, &known);
     table.rows.push_back(std::move(row));
   }
   return table;

@@ -86,4 +86,26 @@ std::string MetricsToJson(const RunMetrics& m) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+void VisitScalars(const Json& object, const std::string& prefix,
+                  const std::function<void(const std::string& key, const Json& value)>& visit) {
+  for (const auto& [key, value] : object.items()) {
+    const std::string name = prefix.empty() ? key : prefix + "." + key;
+    if (value.is_object()) {
+      VisitScalars(value, name, visit);
+    } else if (!value.is_array()) {
+      visit(name, value);
+    }
+  }
+}
+
+}  // namespace
+
+void ForEachMetricScalar(
+    const Json& metrics,
+    const std::function<void(const std::string& key, const Json& value)>& visit) {
+  VisitScalars(metrics, "", visit);
+}
+
 }  // namespace auvsim

@@ -5,7 +5,9 @@
 // tracking_error_m {mean, max, window_start_s}, aborted {t, reason}, expectations {...};
 // controllers add theirs.
 
+#include <functional>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,5 +62,12 @@ struct RunMetrics {
 };
 
 std::string MetricsToJson(const RunMetrics& metrics);
+
+// Every scalar of a parsed metrics.json (an object) with its dotted key ("tracking_error_m.mean",
+// "mpc.solve_ms.median"), in file order; lists such as collision_events are left out. The
+// reading side of MetricsToJson's nesting, for tables of runs (sweep results, run reports).
+void ForEachMetricScalar(
+    const nlohmann::ordered_json& metrics,
+    const std::function<void(const std::string& key, const nlohmann::ordered_json& value)>& visit);
 
 }  // namespace auvsim
