@@ -142,18 +142,16 @@ std::vector<std::vector<HtmlCell>> QuantileRows(const SweepSummary& s) {
 
 ReportFiles WriteSweepReport(const SweepDir& dir, const ReportOptions& options) {
   const ResultTable table = CollectResults(dir);
-  if (options.by) GroupRows(table, *options.by);  // an unknown column fails before any write
+  // An unknown --by column throws here, before anything is written.
+  const SweepSummaries summaries = SummarizeSweep(table, options.by);
+  const SweepSummary& summary = summaries.all;
   ReportFiles files;
   files.rows = table.rows.size();
   files.results = dir.root / "results.csv";
   files.summary = dir.root / "summary.json";
   files.page = dir.root / "report.html";
   WriteFileAtomically(files.results, ResultsToCsv(table));
-  WriteFileAtomically(files.summary, SummaryToJson(table, options.by));
-
-  std::vector<size_t> all(table.rows.size());
-  for (size_t i = 0; i < all.size(); ++i) all[i] = i;
-  const SweepSummary summary = Summarize(table, all);
+  WriteFileAtomically(files.summary, SummaryToJson(summaries));
 
   // Plots. A figure that cannot be drawn is a warning: the tables are the result.
   const fs::path plots = dir.root / "plots";
@@ -279,8 +277,7 @@ ReportFiles WriteSweepReport(const SweepDir& dir, const ReportOptions& options) 
   if (options.by) {
     page.Section("By " + *options.by);
     std::vector<std::vector<HtmlCell>> rows;
-    for (const auto& [value, indices] : GroupRows(table, *options.by)) {
-      const SweepSummary g = Summarize(table, indices);
+    for (const auto& [value, g] : summaries.groups) {
       std::string rate = "-";
       if (g.success_wilson95) {
         rate = Percent(static_cast<double>(g.succeeded) / g.done) + " [" +

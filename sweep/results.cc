@@ -203,18 +203,30 @@ std::vector<std::pair<std::string, std::vector<size_t>>> GroupRows(const ResultT
   return groups;
 }
 
-std::string SummaryToJson(const ResultTable& table, const std::optional<std::string>& by) {
+SweepSummaries SummarizeSweep(const ResultTable& table, const std::optional<std::string>& by) {
+  SweepSummaries s;
+  s.by = by;
+  if (by) {
+    for (const auto& [value, rows] : GroupRows(table, *by)) {
+      s.groups.push_back({value, Summarize(table, rows)});
+    }
+  }
   std::vector<size_t> all(table.rows.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
-  Json j = SummaryJson(Summarize(table, all));
-  if (by) {
+  s.all = Summarize(table, all);
+  return s;
+}
+
+std::string SummaryToJson(const SweepSummaries& summaries) {
+  Json j = SummaryJson(summaries.all);
+  if (summaries.by) {
     Json groups = Json::array();
-    for (const auto& [value, rows] : GroupRows(table, *by)) {
-      Json g = SummaryJson(Summarize(table, rows));
+    for (const auto& [value, summary] : summaries.groups) {
+      Json g = SummaryJson(summary);
       g["value"] = value;
       groups.push_back(g);
     }
-    j["by"] = Json{{"key", *by}, {"groups", groups}};
+    j["by"] = Json{{"key", *summaries.by}, {"groups", groups}};
   }
   return j.dump(2) + "\n";
 }

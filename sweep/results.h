@@ -44,8 +44,18 @@ struct SweepSummary {
 };
 SweepSummary Summarize(const ResultTable& table, const std::vector<size_t>& rows);
 
-// summary.json text; with `by`, also one summary per value of that column (override or metric).
-std::string SummaryToJson(const ResultTable& table, const std::optional<std::string>& by);
+// The summary of the whole sweep and, with `by`, one per value of that column (override or
+// metric) in the order the values first appear: summary.json and report.html both show them.
+struct SweepSummaries {
+  SweepSummary all;
+  std::optional<std::string> by;
+  std::vector<std::pair<std::string, SweepSummary>> groups;
+};
+// Throws std::invalid_argument for an unknown `by` (GroupRows).
+SweepSummaries SummarizeSweep(const ResultTable& table, const std::optional<std::string>& by);
+
+// summary.json text.
+std::string SummaryToJson(const SweepSummaries& summaries);
 
 // The row indices of each value of column `by` (an override key or a metric column), in the
 // order the values first appear. Throws std::invalid_argument naming the columns when unknown.
