@@ -65,6 +65,18 @@ std::string RunId(size_t index, size_t count) {
   return std::string(width > id.size() ? width - id.size() : 0, '0') + id;
 }
 
+// The manifest's columns in order, each with where the sweep file wrote it: the fixed
+// overrides, the grid, the zip, the draws, then the replicates' noise.seed.
+std::vector<std::pair<std::string, SourceLocation>> Columns(const SweepSpec& spec) {
+  std::vector<std::pair<std::string, SourceLocation>> columns;
+  for (const auto* axes : {&spec.set, &spec.grid, &spec.zip}) {
+    for (const SweepAxis& a : *axes) columns.push_back({a.key, a.location});
+  }
+  for (const SweepDraw& d : spec.draws) columns.push_back({d.key, d.location});
+  if (spec.replicates > 0) columns.push_back({"noise.seed", spec.replicates_location});
+  return columns;
+}
+
 }  // namespace
 
 std::uint32_t ReplicateSeed(std::uint64_t master_seed, int replicate) {
@@ -80,11 +92,7 @@ std::vector<std::string> Manifest::Overrides(size_t index) const {
 
 Manifest ExpandSweep(const SweepSpec& spec) {
   Manifest m;
-  for (const SweepAxis& a : spec.set) m.keys.push_back(a.key);
-  for (const SweepAxis& a : spec.grid) m.keys.push_back(a.key);
-  for (const SweepAxis& a : spec.zip) m.keys.push_back(a.key);
-  for (const SweepDraw& d : spec.draws) m.keys.push_back(d.key);
-  if (spec.replicates > 0) m.keys.push_back("noise.seed");
+  for (const auto& [key, location] : Columns(spec)) m.keys.push_back(key);
 
   size_t grid_points = 1;
   for (const SweepAxis& a : spec.grid) grid_points *= a.values.size();
@@ -140,11 +148,7 @@ void ValidateAgainstWorld(const SweepSpec& spec, const Manifest& manifest) {
   }();
   // Where each manifest column was written, to point the user at it.
   std::vector<SourceLocation> where;
-  for (const SweepAxis& a : spec.set) where.push_back(a.location);
-  for (const SweepAxis& a : spec.grid) where.push_back(a.location);
-  for (const SweepAxis& a : spec.zip) where.push_back(a.location);
-  for (const SweepDraw& d : spec.draws) where.push_back(d.location);
-  if (spec.replicates > 0) where.push_back(spec.replicates_location);
+  for (const auto& [key, location] : Columns(spec)) where.push_back(location);
 
   for (size_t i = 0; i < manifest.runs.size(); ++i) {
     const std::vector<std::string> overrides = manifest.Overrides(i);
