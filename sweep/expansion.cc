@@ -112,18 +112,18 @@ Manifest ExpandSweep(const SweepSpec& spec) {
   const size_t count = grid_points * zip_rows * samples * replicates;
   m.runs.reserve(count);
   std::vector<std::string> values;
+  std::vector<std::string> grid_values(spec.grid.size());
   for (size_t g = 0; g < grid_points; ++g) {
+    size_t rest = g;  // mixed-radix digits of g, the last grid key fastest
+    for (size_t k = spec.grid.size(); k-- > 0;) {
+      grid_values[k] = spec.grid[k].values[rest % spec.grid[k].values.size()].yaml;
+      rest /= spec.grid[k].values.size();
+    }
     for (size_t z = 0; z < zip_rows; ++z) {
       for (size_t s = 0; s < samples; ++s) {
         for (size_t r = 0; r < replicates; ++r) {
           values.clear();
           for (const SweepAxis& a : spec.set) values.push_back(a.values[0].yaml);
-          size_t rest = g;  // mixed-radix digits of g, the last grid key fastest
-          std::vector<std::string> grid_values(spec.grid.size());
-          for (size_t k = spec.grid.size(); k-- > 0;) {
-            grid_values[k] = spec.grid[k].values[rest % spec.grid[k].values.size()].yaml;
-            rest /= spec.grid[k].values.size();
-          }
           values.insert(values.end(), grid_values.begin(), grid_values.end());
           for (const SweepAxis& a : spec.zip) values.push_back(a.values[z].yaml);
           values.insert(values.end(), drawn[s].begin(), drawn[s].end());
