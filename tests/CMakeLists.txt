@@ -2,7 +2,8 @@
 # library stands alone); every TEST becomes its own ctest entry, labelled by its folder.
 include(GoogleTest)
 
-# Helpers shared by several rooms' tests (a synthetic run folder and its world).
+# Helpers shared by several rooms' tests (a synthetic run folder and its world; the auvsim binary
+# driven as a user runs it).
 file(GLOB support_sources CONFIGURE_DEPENDS support/*.cc)
 add_library(auvsim_test_support STATIC ${support_sources})
 target_link_libraries(auvsim_test_support PUBLIC auvsim_engine GTest::gtest)
@@ -39,7 +40,7 @@ auvsim_room_tests(control_tests
   LINK auvsim_control)
 auvsim_room_tests(render_tests DIRS render LINK auvsim_render auvsim_test_support)
 auvsim_room_tests(sweep_tests DIRS sweep LINK auvsim_sweep)
-auvsim_room_tests(app_tests DIRS app LINK auvsim_app)
+auvsim_room_tests(app_tests DIRS app LINK auvsim_app auvsim_test_support)
 
 # Every shipped world runs headless; any unmet expectation (collision, goal, error bound) fails.
 file(GLOB_RECURSE world_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.yaml)

@@ -18,56 +18,19 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/auvsim_cli.h"
+#include "tests/support/run_fixture.h"
+
 namespace auvsim {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::FreshTestDir;
 using ::testing::HasSubstr;
-
-const fs::path kBinary = fs::path(AUVSIM_BINARY_DIR) / "auvsim";
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("auvsim_e2e_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    std::string binary = kBinary.string();
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int Wait(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-int RunAuvsim(const std::vector<std::string>& args, const fs::path& log) {
-  return Wait(Spawn(args, log));
-}
+using testing::ReadAll;
+using testing::RunAuvsim;
+using testing::SpawnAuvsim;
+using testing::WaitForExit;
 
 fs::path WriteWorld(const fs::path& dir, const std::string& name, const std::string& text) {
   const fs::path file = dir / (name + ".yaml");
@@ -90,7 +53,7 @@ controller:
 )";
 
 TEST(CliEndToEnd, SameWorldAndSeedGiveBitIdenticalTrajectories) {
-  const fs::path dir = TempDir("determinism");
+  const fs::path dir = FreshTestDir();
   const fs::path world = WriteWorld(dir, "turn", kTurn);
   ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "a", "--no-render", "--quiet"}, dir / "a.log"),
             0);
@@ -113,7 +76,7 @@ TEST(CliEndToEnd, SameWorldAndSeedGiveBitIdenticalTrajectories) {
 }
 
 TEST(CliEndToEnd, BadWorldExitsTwoAndWritesNothing) {
-  const fs::path dir = TempDir("bad");
+  const fs::path dir = FreshTestDir();
   const fs::path world = WriteWorld(dir, "bad", "mission: {duration: -5}\n");
   const fs::path out = dir / "out";
   EXPECT_EQ(RunAuvsim({"run", world, "--out", out, "--no-render"}, dir / "log"), 2);
@@ -130,7 +93,7 @@ TEST(CliEndToEnd, BadWorldExitsTwoAndWritesNothing) {
 }
 
 TEST(CliEndToEnd, FailedExpectationExitsOne) {
-  const fs::path dir = TempDir("expect");
+  const fs::path dir = FreshTestDir();
   const fs::path world = WriteWorld(dir, "turn", std::string(kTurn) + R"(
 expect:
   states: [{variable: u, stat: mean, from: 10, min: 3.0}]
@@ -146,7 +109,7 @@ expect:
 // `auvsim report RUNDIR` rewrites the page from the folder alone; a folder whose metrics.json
 // is gone is bad input (exit 2, the file named), and no page is left behind.
 TEST(CliEndToEnd, ReportRewritesThePageAndRejectsAFolderWithoutMetrics) {
-  const fs::path dir = TempDir("report");
+  const fs::path dir = FreshTestDir();
   const fs::path world = WriteWorld(dir, "turn", kTurn);
   ASSERT_EQ(RunAuvsim({"run", world, "--out", dir / "o", "--no-render", "--quiet"}, dir / "log"),
             0);
@@ -162,11 +125,11 @@ TEST(CliEndToEnd, ReportRewritesThePageAndRejectsAFolderWithoutMetrics) {
 }
 
 TEST(CliEndToEnd, InterruptLeavesValidFilesMarkedIncomplete) {
-  const fs::path dir = TempDir("interrupt");
+  const fs::path dir = FreshTestDir();
   // Long enough that the signal lands mid-run (~1000x real time: minutes of sim per second).
   const fs::path world = WriteWorld(dir, "long", std::string(kTurn) + "\nphysics: {rate: 2000}\n");
   const fs::path out = dir / "o";
-  const pid_t pid = Spawn(
+  const pid_t pid = SpawnAuvsim(
       {"run", world, "--set", "mission.duration=100000", "--out", out, "--no-render", "--quiet"},
       dir / "log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -175,7 +138,7 @@ TEST(CliEndToEnd, InterruptLeavesValidFilesMarkedIncomplete) {
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);
-  EXPECT_EQ(Wait(pid), 130);
+  EXPECT_EQ(WaitForExit(pid), 130);
   const auto metrics = nlohmann::json::parse(ReadAll(out / "metrics.json"));
   EXPECT_FALSE(metrics["completed"].get<bool>());
   EXPECT_EQ(metrics["stop_reason"], "interrupted");
@@ -188,7 +151,7 @@ TEST(CliEndToEnd, InterruptLeavesValidFilesMarkedIncomplete) {
 }
 
 TEST(CliEndToEnd, DivergingPlantIsAFaultWithTimeAndState) {
-  const fs::path dir = TempDir("fault");
+  const fs::path dir = FreshTestDir();
   // A positive axial drag coefficient feeds energy in: u blows up to infinity in finite time.
   const fs::path world = WriteWorld(dir, "diverge", std::string(kTurn) + R"(
 physics: {rate: 200}
@@ -209,7 +172,7 @@ physics: {rate: 200}
 }
 
 TEST(CliEndToEnd, UnwritableOutputIsAClearErrorBeforeSimulating) {
-  const fs::path dir = TempDir("unwritable");
+  const fs::path dir = FreshTestDir();
   const fs::path world = WriteWorld(dir, "turn", kTurn);
   std::ofstream(dir / "file") << "x";
   EXPECT_EQ(RunAuvsim({"run", world, "--out", dir / "file" / "sub", "--no-render"}, dir / "log"),

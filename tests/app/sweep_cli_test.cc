@@ -21,57 +21,23 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep/sweep_dir.h"
+#include "tests/support/auvsim_cli.h"
+#include "tests/support/run_fixture.h"
 
 namespace auvsim {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::FreshTestDir;
 using ::testing::HasSubstr;
+using testing::ReadAll;
+using testing::RunAuvsim;
+using testing::SpawnAuvsim;
+using testing::WaitForExit;
 
-const fs::path kBinary = fs::path(AUVSIM_BINARY_DIR) / "auvsim";
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("auvsim_sweep_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-// Runs the binary in `cwd` with stdout and stderr into `log`; returns the pid.
-pid_t Spawn(const std::vector<std::string>& args, const fs::path& log, const fs::path& cwd) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(cwd.c_str()) != 0) _exit(126);
-    FILE* out = std::freopen(log.c_str(), "w", stdout);
-    if (!out || dup2(fileno(out), 2) < 0) _exit(126);
-    std::vector<char*> argv;
-    std::string binary = kBinary.string();
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int Wait(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
+// auvsim run in `dir`, its output into dir/log.
 int Auvsim(const std::vector<std::string>& args, const fs::path& dir, const std::string& log) {
-  return Wait(Spawn(args, dir / log, dir));
+  return RunAuvsim(args, dir / log, dir);
 }
 
 // A short open-loop turn with a Gauss-Markov current and measurement noise: fast, and the seed
@@ -112,7 +78,7 @@ std::vector<std::string> RunIds(const fs::path& sweep_dir) {
 }
 
 TEST(SweepCli, BadSweepFilesExitTwoAndWriteNothing) {
-  const fs::path dir = TempDir("bad");
+  const fs::path dir = FreshTestDir();
   Write(dir / "turn.yaml", kTurn);
   struct Case {
     std::string text, where;
@@ -137,7 +103,7 @@ TEST(SweepCli, BadSweepFilesExitTwoAndWriteNothing) {
 }
 
 TEST(SweepCli, RunsDoNotDependOnTheExecutorsOrderOrParallelism) {
-  const fs::path dir = TempDir("determinism");
+  const fs::path dir = FreshTestDir();
   Write(dir / "turn.yaml", kTurn);
   Write(dir / "s.yaml", kSweep);
   ASSERT_EQ(Auvsim({"sweep", "s.yaml", "--out", "parallel", "-j", "3", "--quiet"}, dir, "p.log"), 0)
@@ -174,7 +140,7 @@ TEST(SweepCli, RunsDoNotDependOnTheExecutorsOrderOrParallelism) {
 }
 
 TEST(SweepCli, ValuesWithQuotesSemicolonsAndSubstitutionsAreData) {
-  const fs::path dir = TempDir("injection");
+  const fs::path dir = FreshTestDir();
   Write(dir / "turn.yaml", kTurn);
   const std::string name = "x'; touch pwned1; $(touch pwned2) `touch pwned3` \"q\" && touch pwned4";
   std::string quoted = "'";
@@ -195,16 +161,17 @@ TEST(SweepCli, ValuesWithQuotesSemicolonsAndSubstitutionsAreData) {
 }
 
 TEST(SweepCli, InterruptThenResumeCompletesEveryRunOnce) {
-  const fs::path dir = TempDir("resume");
+  const fs::path dir = FreshTestDir();
   Write(dir / "turn.yaml", std::string(kTurn) + "physics: {rate: 2000}\n");
   Write(dir / "s.yaml", "world: turn.yaml\nreplicates: 6\nset: {mission.duration: 12}\n");
-  const pid_t sweep = Spawn({"sweep", "s.yaml", "--out", "out", "-j", "2"}, dir / "a.log", dir);
+  const pid_t sweep =
+      SpawnAuvsim({"sweep", "s.yaml", "--out", "out", "-j", "2"}, dir / "a.log", dir);
   // Stop once the first runs are under way (their folders appear when they start).
   for (int i = 0; i < 200 && !fs::exists(dir / "out/runs/0001/world.resolved.yaml"); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   ::kill(sweep, SIGINT);
-  EXPECT_EQ(Wait(sweep), 130) << ReadAll(dir / "a.log");
+  EXPECT_EQ(WaitForExit(sweep), 130) << ReadAll(dir / "a.log");
   EXPECT_THAT(ReadAll(dir / "a.log"), HasSubstr("interrupted"));
   ASSERT_EQ(Auvsim({"sweep", "status", "out"}, dir, "status.log"), 0);
   EXPECT_THAT(ReadAll(dir / "status.log"), ::testing::Not(HasSubstr(" 0 pending")));
@@ -255,11 +222,11 @@ int RunPageCheck(const fs::path& page, const fs::path& log) {
     execlp("python3", "python3", script.c_str(), page.c_str(), "--min-images", "2", nullptr);
     _exit(127);
   }
-  return Wait(pid);
+  return WaitForExit(pid);
 }
 
 TEST(SweepCli, ReportSummarisesTheRunsAndItsPageOpensInChromium) {
-  const fs::path dir = TempDir("report");
+  const fs::path dir = FreshTestDir();
   Write(dir / "turn.yaml",
         std::string(kTurn) + "expect:\n  states: [{variable: u, stat: mean, from: 1, min: 0}]\n");
   // Half the runs ask for a mean speed they cannot have.

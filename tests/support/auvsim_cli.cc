@@ -1,0 +1,43 @@
+#include "tests/support/auvsim_cli.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "engine/record/file_text.h"
+
+namespace auvsim::testing {
+
+namespace fs = std::filesystem;
+
+std::string ReadAll(const fs::path& file) { return ReadFileText(file).value_or(""); }
+
+pid_t SpawnAuvsim(const std::vector<std::string>& args, const fs::path& log, const fs::path& cwd) {
+  // Everything the child needs is prepared before fork: after it only async-signal-safe calls.
+  std::vector<std::string> strings = {(fs::path(AUVSIM_BINARY_DIR) / "auvsim").string()};
+  strings.insert(strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : strings) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0 || dup2(fd, 1) < 0 || dup2(fd, 2) < 0) _exit(126);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int WaitForExit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int RunAuvsim(const std::vector<std::string>& args, const fs::path& log, const fs::path& cwd) {
+  return WaitForExit(SpawnAuvsim(args, log, cwd));
+}
+
+}  // namespace auvsim::testing

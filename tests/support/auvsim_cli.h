@@ -1,0 +1,26 @@
+#pragma once
+// The auvsim binary of this build as the end-to-end tests drive it: an argument vector (no
+// shell), its stdout and stderr into a log file, the exit code back.
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace auvsim::testing {
+
+// The whole file, or "" when it cannot be read (the assertion that follows says what is missing).
+std::string ReadAll(const std::filesystem::path& file);
+
+// Starts auvsim with `args` in `cwd` (the test's own folder when empty), its stdout and
+// stderr into `log`; returns the pid.
+pid_t SpawnAuvsim(const std::vector<std::string>& args, const std::filesystem::path& log,
+                  const std::filesystem::path& cwd = {});
+// The exit code of `pid` once it ends, or 128 + the signal that ended it.
+int WaitForExit(pid_t pid);
+// SpawnAuvsim and WaitForExit.
+int RunAuvsim(const std::vector<std::string>& args, const std::filesystem::path& log,
+              const std::filesystem::path& cwd = {});
+
+}  // namespace auvsim::testing
