@@ -1,13 +1,11 @@
 #include "sweep/results.h"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
-#include "engine/record/run_schema.h"
+#include "engine/record/metrics.h"
 #include "engine/spec/scalar_parse.h"
 #include "sweep/manifest_csv.h"
 
@@ -26,15 +24,10 @@ const std::vector<std::pair<std::string, std::string>> kQuantileMetrics = {
     {"wall_time_s", "wall_time_s"},
 };
 
-void Flatten(const Json& j, const std::string& prefix, ResultRow* row,
-             std::vector<std::string>* columns, std::set<std::string>* known) {
-  for (const auto& [key, value] : j.items()) {
-    const std::string name = prefix.empty() ? key : prefix + "." + key;
-    if (value.is_object()) {
-      Flatten(value, name, row, columns, known);
-      continue;
-    }
-    if (value.is_array()) continue;
+// The metric cells of `row` from its metrics.json; new columns are appended to `columns`.
+void AddMetrics(const Json& metrics, ResultRow* row, std::vector<std::string>* columns,
+                std::set<std::string>* known) {
+  ForEachMetricScalar(metrics, [&](const std::string& name, const Json& value) {
     std::string cell;
     if (value.is_boolean()) {
       cell = value.get<bool>() ? "true" : "false";
@@ -50,15 +43,7 @@ void Flatten(const Json& j, const std::string& prefix, ResultRow* row,
     }
     row->metrics[name] = cell;
     if (known->insert(name).second) columns->push_back(name);
-  }
-}
-
-std::optional<std::string> ReadText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  });
 }
 
 Json QuantilesJson(const Quantiles& q) {
@@ -100,14 +85,11 @@ ResultTable CollectResults(const SweepDir& dir) {
     ResultRow row;
     row.id = run.id;
     row.overrides = run.values;
-    const RunStatus status = ReadRunStatus(dir, run.id);
+    Json metrics;  // set for done runs only, and then an object
+    const RunStatus status = ReadRunStatus(dir, run.id, &metrics);
     row.state = status.state;
     row.reason = status.reason;
-    if (status.state == RunState::kSucceeded || status.state == RunState::kFailed) {
-      const auto text = ReadText(dir.RunDir(run.id) / run_schema::kMetricsFile);
-      const Json j = Json::parse(text.value_or(""), nullptr, false);
-      if (j.is_object()) Flatten(j, "", &row, &table.metric_columns, &known);
-    }
+    if (metrics.is_object()) AddMetrics(metrics, &row, &table.metric_columns, &known);
     table.rows.push_back(std::move(row));
   }
   return table;
@@ -221,18 +203,30 @@ std::vector<std::pair<std::string, std::vector<size_t>>> GroupRows(const ResultT
   return groups;
 }
 
-std::string SummaryToJson(const ResultTable& table, const std::optional<std::string>& by) {
+SweepSummaries SummarizeSweep(const ResultTable& table, const std::optional<std::string>& by) {
+  SweepSummaries s;
+  s.by = by;
+  if (by) {
+    for (const auto& [value, rows] : GroupRows(table, *by)) {
+      s.groups.push_back({value, Summarize(table, rows)});
+    }
+  }
   std::vector<size_t> all(table.rows.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
-  Json j = SummaryJson(Summarize(table, all));
-  if (by) {
+  s.all = Summarize(table, all);
+  return s;
+}
+
+std::string SummaryToJson(const SweepSummaries& summaries) {
+  Json j = SummaryJson(summaries.all);
+  if (summaries.by) {
     Json groups = Json::array();
-    for (const auto& [value, rows] : GroupRows(table, *by)) {
-      Json g = SummaryJson(Summarize(table, rows));
+    for (const auto& [value, summary] : summaries.groups) {
+      Json g = SummaryJson(summary);
       g["value"] = value;
       groups.push_back(g);
     }
-    j["by"] = Json{{"key", *by}, {"groups", groups}};
+    j["by"] = Json{{"key", *summaries.by}, {"groups", groups}};
   }
   return j.dump(2) + "\n";
 }

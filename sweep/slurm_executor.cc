@@ -1,20 +1,18 @@
 #include "sweep/slurm_executor.h"
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/statfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "engine/record/atomic_file.h"
-
-extern char** environ;
+#include "engine/record/file_text.h"
+#include "sweep/child_process.h"
 
 namespace auvsim {
 namespace {
@@ -42,23 +40,16 @@ Captured RunCapture(const std::vector<std::string>& args) {
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
     throw std::runtime_error("pipe: " + std::string(strerror(errno)));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 2);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
   pid_t pid = -1;
-  const int error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  try {
+    pid = SpawnProcess(args, pipe_fds[1], /*search_path=*/true);
+  } catch (...) {
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    throw;
+  }
   ::close(pipe_fds[1]);
   Captured result;
-  if (error != 0) {
-    ::close(pipe_fds[0]);
-    throw std::runtime_error("cannot run " + args[0] + ": " + std::strerror(error));
-  }
   char buffer[4096];
   for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0;)
     result.out.append(buffer, n);
@@ -100,10 +91,9 @@ std::string Submit(const std::vector<std::string>& argv) {
 
 // DIR/slurm/jobs.json: one entry per submission; an empty array when absent or unreadable.
 nlohmann::ordered_json ReadJobs(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) return nlohmann::ordered_json::array();
-  auto jobs = nlohmann::ordered_json::parse(std::string(std::istreambuf_iterator<char>(in), {}),
-                                            nullptr, false);
+  const std::optional<std::string> text = ReadFileText(file);
+  if (!text) return nlohmann::ordered_json::array();
+  auto jobs = nlohmann::ordered_json::parse(*text, nullptr, false);
   return jobs.is_array() ? jobs : nlohmann::ordered_json::array();
 }
 
@@ -211,19 +201,19 @@ SlurmSubmission SubmitToSlurm(const SweepDir& dir, const SlurmSubmitOptions& opt
   s.report_argv = {options.sbatch, "--parsable", "--job-name=auvsim-sweep-report",
                    "--output=" + (fs::absolute(slurm) / "report-%j.out").string()};
   CommonOptions(options, &s.report_argv);
+  for (const std::string& a : {report_script.string(), options.program.string(), root.string()}) {
+    s.report_argv.push_back(a);
+  }
+  // The report waits for the array; its id is known only once the array is submitted.
+  const auto depend_on = [&s](const std::string& array_job) {
+    s.report_argv.insert(s.report_argv.begin() + 2, "--dependency=afterany:" + array_job);
+  };
   if (options.dry_run || s.tasks.empty()) {
-    if (!s.tasks.empty())
-      s.report_argv.insert(s.report_argv.begin() + 2, "--dependency=afterany:<array job>");
-    s.report_argv.push_back(report_script.string());
-    s.report_argv.push_back(options.program.string());
-    s.report_argv.push_back(root.string());
+    if (!s.tasks.empty()) depend_on("<array job>");
     return s;
   }
   s.array_job_id = Submit(s.array_argv);
-  s.report_argv.insert(s.report_argv.begin() + 2, "--dependency=afterany:" + s.array_job_id);
-  s.report_argv.push_back(report_script.string());
-  s.report_argv.push_back(options.program.string());
-  s.report_argv.push_back(root.string());
+  depend_on(s.array_job_id);
   s.report_job_id = Submit(s.report_argv);
 
   // The jobs of every submission, for status and resume.
@@ -247,31 +237,24 @@ std::vector<std::string> SlurmQueueState(const SweepDir& dir) {
     }
   }
   std::vector<std::string> lines;
+  // The non-blank output lines of a command that succeeded, each prefixed with its name.
+  auto add_lines_of = [&lines](const std::vector<std::string>& argv) {
+    const Captured c = RunCapture(argv);
+    if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0) return;
+    size_t start = 0;
+    while (start < c.out.size()) {
+      const size_t end = c.out.find('\n', start);
+      const std::string line =
+          Trimmed(c.out.substr(start, end == std::string::npos ? end : end - start));
+      if (!line.empty()) lines.push_back(argv[0] + ": " + line);
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+  };
   try {
-    const Captured q =
-        RunCapture({"squeue", "--noheader", "--array", "--jobs=" + ids, "--format=%i %j %T %R"});
-    if (WIFEXITED(q.status) && WEXITSTATUS(q.status) == 0) {
-      size_t start = 0;
-      while (start < q.out.size()) {
-        const size_t end = q.out.find('\n', start);
-        const std::string line = q.out.substr(start, end == std::string::npos ? end : end - start);
-        if (!Trimmed(line).empty()) lines.push_back("squeue: " + Trimmed(line));
-        if (end == std::string::npos) break;
-        start = end + 1;
-      }
-    }
-    const Captured a = RunCapture({"sacct", "--noheader", "--parsable2", "--allocations",
-                                   "--jobs=" + ids, "--format=JobID,JobName,State,ExitCode"});
-    if (WIFEXITED(a.status) && WEXITSTATUS(a.status) == 0) {
-      size_t start = 0;
-      while (start < a.out.size()) {
-        const size_t end = a.out.find('\n', start);
-        const std::string line = a.out.substr(start, end == std::string::npos ? end : end - start);
-        if (!Trimmed(line).empty()) lines.push_back("sacct: " + Trimmed(line));
-        if (end == std::string::npos) break;
-        start = end + 1;
-      }
-    }
+    add_lines_of({"squeue", "--noheader", "--array", "--jobs=" + ids, "--format=%i %j %T %R"});
+    add_lines_of({"sacct", "--noheader", "--parsable2", "--allocations", "--jobs=" + ids,
+                  "--format=JobID,JobName,State,ExitCode"});
   } catch (const std::exception&) {
     // No Slurm commands here: the run folders alone give the status.
   }

@@ -6,11 +6,10 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "engine/record/atomic_file.h"
+#include "engine/record/file_text.h"
 #include "engine/record/run_schema.h"
 #include "sweep/manifest_csv.h"
 
@@ -23,12 +22,27 @@ using Json = nlohmann::ordered_json;
 constexpr const char* kSweepJson = "sweep.json";
 constexpr const char* kManifestCsv = "manifest.csv";
 
-std::optional<std::string> ReadIfExists(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+// MetricsMarkDone on metrics.json already parsed.
+bool MarkDone(const Json& j, std::string* failure_reason) {
+  if (!j.is_object() || !j.contains("stop_reason")) return false;
+  if (j["stop_reason"] == "interrupted") return false;  // stopped by Ctrl-C: to be redone
+  failure_reason->clear();
+  if (j.contains("fault") && j["fault"].is_object()) {
+    *failure_reason = "fault: " + j["fault"].value("what", std::string());
+  } else if (j.value("collisions", 0) > 0) {
+    *failure_reason = "collision";
+  } else if (j.contains("goal_reached") && j["goal_reached"].is_boolean() &&
+             !j["goal_reached"].get<bool>()) {
+    *failure_reason = "goal not reached";
+  } else if (j.contains("expectations") && j["expectations"].is_object()) {
+    for (const auto& [name, e] : j["expectations"].items()) {
+      if (e.is_object() && !e.value("ok", false)) {
+        *failure_reason = "expectation: " + name;
+        break;
+      }
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -55,7 +69,7 @@ SweepDir CreateSweepDir(const fs::path& root, const SweepSpec& spec, const Manif
   dir.render = spec.render;
   dir.manifest = manifest;
   const std::string csv = ManifestToCsv(manifest);
-  if (const auto existing = ReadIfExists(root / kManifestCsv)) {
+  if (const auto existing = ReadFileText(root / kManifestCsv)) {
     if (*existing != csv) {
       throw SweepDirError(root.string() +
                           " holds a different sweep (its manifest.csv differs); "
@@ -84,7 +98,7 @@ SweepDir CreateSweepDir(const fs::path& root, const SweepSpec& spec, const Manif
 }
 
 SweepDir OpenSweepDir(const fs::path& root) {
-  const auto text = ReadIfExists(root / kSweepJson);
+  const auto text = ReadFileText(root / kSweepJson);
   if (!text || !fs::exists(root / kManifestCsv)) {
     throw SweepDirError(root.string() + " is not a sweep folder (no sweep.json and manifest.csv)");
   }
@@ -107,33 +121,16 @@ SweepDir OpenSweepDir(const fs::path& root) {
 }
 
 bool MetricsMarkDone(const std::string& metrics_json, std::string* failure_reason) {
-  const Json j = Json::parse(metrics_json, nullptr, /*allow_exceptions=*/false);
-  if (!j.is_object() || !j.contains("stop_reason")) return false;
-  if (j["stop_reason"] == "interrupted") return false;  // stopped by Ctrl-C: to be redone
-  failure_reason->clear();
-  if (j.contains("fault") && j["fault"].is_object()) {
-    *failure_reason = "fault: " + j["fault"].value("what", std::string());
-  } else if (j.value("collisions", 0) > 0) {
-    *failure_reason = "collision";
-  } else if (j.contains("goal_reached") && j["goal_reached"].is_boolean() &&
-             !j["goal_reached"].get<bool>()) {
-    *failure_reason = "goal not reached";
-  } else if (j.contains("expectations") && j["expectations"].is_object()) {
-    for (const auto& [name, e] : j["expectations"].items()) {
-      if (e.is_object() && !e.value("ok", false)) {
-        *failure_reason = "expectation: " + name;
-        break;
-      }
-    }
-  }
-  return true;
+  return MarkDone(Json::parse(metrics_json, nullptr, /*allow_exceptions=*/false), failure_reason);
 }
 
-RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id) {
+RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id, Json* metrics) {
   RunStatus status;
-  if (const auto metrics = ReadIfExists(dir.RunDir(id) / run_schema::kMetricsFile)) {
-    if (MetricsMarkDone(*metrics, &status.reason)) {
+  if (const auto text = ReadFileText(dir.RunDir(id) / run_schema::kMetricsFile)) {
+    Json j = Json::parse(*text, nullptr, /*allow_exceptions=*/false);
+    if (MarkDone(j, &status.reason)) {
       status.state = status.reason.empty() ? RunState::kSucceeded : RunState::kFailed;
+      if (metrics) *metrics = std::move(j);
       return status;
     }
   }
@@ -142,7 +139,7 @@ RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id) {
     status.state = RunState::kRunning;
     return status;
   }
-  if (const auto exit_text = ReadIfExists(dir.ExitFile(id))) {
+  if (const auto exit_text = ReadFileText(dir.ExitFile(id))) {
     std::string code = *exit_text;
     while (!code.empty() && (code.back() == '\n' || code.back() == ' ')) code.pop_back();
     status.reason =
