@@ -112,11 +112,7 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
 }
 
 void MpcController::AddProfile(const SolveOutcome& out) {
-  callback_sum_.f += out.callbacks.f;
-  callback_sum_.grad_f += out.callbacks.grad_f;
-  callback_sum_.g += out.callbacks.g;
-  callback_sum_.jac_g += out.callbacks.jac_g;
-  callback_sum_.h += out.callbacks.h;
+  callback_sum_ += out.callbacks;
   linear_solver_sum_ms_ += out.linear_solver_ms;
   wall_sum_ms_ += out.wall_ms;
 }

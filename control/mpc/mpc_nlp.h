@@ -27,6 +27,17 @@ namespace auvsim {
 struct CallbackTimes {
   double f = 0.0, grad_f = 0.0, g = 0.0, jac_g = 0.0, h = 0.0;
   double total() const { return f + grad_f + g + jac_g + h; }
+  CallbackTimes& operator+=(const CallbackTimes& o) {
+    f += o.f;
+    grad_f += o.grad_f;
+    g += o.g;
+    jac_g += o.jac_g;
+    h += o.h;
+    return *this;
+  }
+  friend CallbackTimes operator-(const CallbackTimes& a, const CallbackTimes& b) {
+    return {a.f - b.f, a.grad_f - b.grad_f, a.g - b.g, a.jac_g - b.jac_g, a.h - b.h};
+  }
 };
 
 // Adds the lifetime of the scope to one CallbackTimes field.

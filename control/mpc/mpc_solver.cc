@@ -47,10 +47,6 @@ const char* StatusName(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
-CallbackTimes Minus(const CallbackTimes& a, const CallbackTimes& b) {
-  return {a.f - b.f, a.grad_f - b.grad_f, a.g - b.g, a.jac_g - b.jac_g, a.h - b.h};
-}
-
 // MUMPS' share of the last solve (ms). Ipopt builds a fresh IpoptData, and with it fresh timing
 // statistics, for every OptimizeTNLP call.
 double LinearSolverMs(Ipopt::IpoptApplication& app) {
@@ -104,11 +100,7 @@ SolveOutcome MpcSolver::Solve(const MpcParameters& parameters, int steps_since_s
     cold.iterations += out.iterations;
     cold.wall_ms += out.wall_ms;
     cold.linear_solver_ms += out.linear_solver_ms;
-    cold.callbacks.f += out.callbacks.f;
-    cold.callbacks.grad_f += out.callbacks.grad_f;
-    cold.callbacks.g += out.callbacks.g;
-    cold.callbacks.jac_g += out.callbacks.jac_g;
-    cold.callbacks.h += out.callbacks.h;
+    cold.callbacks += out.callbacks;
     cold.status = out.status + "; cold retry: " + cold.status;
     return cold;
   }
@@ -131,7 +123,7 @@ SolveOutcome MpcSolver::SolveIpopt(const MpcParameters& parameters, int steps_si
   const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(nlp_);
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  out.callbacks = Minus(nlp_->callback_times(), callbacks_before);
+  out.callbacks = nlp_->callback_times() - callbacks_before;
   out.linear_solver_ms = LinearSolverMs(*app_);
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics();
   if (IsValid(stats)) out.iterations = stats->IterationCount();
@@ -145,7 +137,7 @@ SolveOutcome MpcSolver::SolveIpopt(const MpcParameters& parameters, int steps_si
 SolveOutcome MpcSolver::SolveSqp(bool warm) {
   SolveOutcome out;
   out.warm = warm;
-  const CallbackTimes callbacks_before = nlp_->callback_times();
+  // No TNLP callback runs here (the QP is built by SqpStep): out.callbacks stays zero.
   const auto start = std::chrono::steady_clock::now();
   const int steps = warm ? 1 : kColdSqpSteps;
   for (int i = 0; i < steps; ++i) {
@@ -157,7 +149,6 @@ SolveOutcome MpcSolver::SolveSqp(bool warm) {
   }
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  out.callbacks = Minus(nlp_->callback_times(), callbacks_before);
   return out;
 }
 
