@@ -156,8 +156,8 @@ class MpcNlp final : public MpcNlpBase {
         } else {
           // A measured state already outside a bound keeps that level allowed: with x_0
           // pinned, the nominal bound could make the NLP structurally infeasible.
-          x_l[X(k) + i] = finite(std::min(config_.state_min[i], par_.x0[i]));
-          x_u[X(k) + i] = finite(std::max(config_.state_max[i], par_.x0[i]));
+          x_l[X(k) + i] = finite(StateLower(i));
+          x_u[X(k) + i] = finite(StateUpper(i));
         }
       }
       if (k == p_) break;
@@ -427,6 +427,10 @@ class MpcNlp final : public MpcNlpBase {
   double PreviousInput(const Number* z, int k, int i) const {
     return k == 0 ? par_.u_prev[i] : z[U(k - 1) + i];
   }
+  // The bounds of state i at stages 1..p: the configured ones relaxed to the measured state
+  // (get_bounds_info says why); the NLP, the warm start and the SQP's QP share them.
+  double StateLower(int i) const { return std::min(config_.state_min[i], par_.x0[i]); }
+  double StateUpper(int i) const { return std::max(config_.state_max[i], par_.x0[i]); }
 
   template <class S>
   void Pose(const S* x, S pose[5]) const {
@@ -496,19 +500,19 @@ class MpcNlp final : public MpcNlpBase {
   // through the linearized dynamics, so the CBF form h(x_{k+1}) - (1 - gamma) h(x_k) stays
   // stage-wise. Costs follow eval_f (no 1/2): Hessians 2Q, 2R, 2S, 2 rho.
   OcpQp LinearizedQp() const {
-    constexpr int kNa = kNx + kNu;
+    constexpr int kNxAug = kNx + kNu;  // the QP's stage state [Delta x_k; Delta u_{k-1}]
     const int ns = rows_per_stage_;
     const double decay = 1.0 - config_.cbf_gamma;
     OcpQp qp;
-    qp.x0 = Eigen::VectorXd::Zero(kNa);
+    qp.x0 = Eigen::VectorXd::Zero(kNxAug);
     qp.stages.reserve(p_ + 1);
     Eigen::Matrix<double, kNx, kNb> J;
-    std::vector<double> xn(kNx);
+    double xn[kNx];
     for (int k = 0; k <= p_; ++k) {
       const bool last = k == p_;
       const int nv = last ? 0 : kNu + ns;
       const int max_rows = 2 * kNx + (last ? 0 : 2 * kNu + 2 * ns);
-      OcpQpStage st = OcpQpStage::Zero(kNa, nv, max_rows, last);
+      OcpQpStage st = OcpQpStage::Zero(kNxAug, nv, max_rows, last);
       const double* x = &z_[X(k)];
       int row = 0;
       if (k > 0) {
@@ -516,8 +520,8 @@ class MpcNlp final : public MpcNlpBase {
           st.Q(i, i) = 2.0 * config_.Q[i];
           st.q[i] = 2.0 * config_.Q[i] * (x[i] - par_.x_ref[k][i]);
           // Hard state bounds, relaxed to the measured state as in get_bounds_info.
-          const double lo = std::min(config_.state_min[i], par_.x0[i]);
-          const double hi = std::max(config_.state_max[i], par_.x0[i]);
+          const double lo = StateLower(i);
+          const double hi = StateUpper(i);
           if (std::isfinite(lo)) {
             st.C(row, i) = 1.0;
             st.d[row++] = lo - x[i];
@@ -531,13 +535,13 @@ class MpcNlp final : public MpcNlpBase {
       if (!last) {
         const double* u = &z_[U(k)];
         J = StepJacobian(x, u);
-        model_.Step(x, u, xn.data());
+        model_.Step(x, u, xn);
         st.A.template topLeftCorner<kNx, kNx>() = J.template leftCols<kNx>();
         st.B.template topLeftCorner<kNx, kNu>() = J.template rightCols<kNu>();
         for (int i = 0; i < kNu; ++i) st.B(kNx + i, i) = 1.0;
         for (int i = 0; i < kNx; ++i) st.b[i] = xn[i] - z_[X(k + 1) + i];
         for (int i = 0; i < kNu; ++i) {
-          const double du = u[i] - (k == 0 ? par_.u_prev[i] : z_[U(k - 1) + i]);
+          const double du = u[i] - PreviousInput(z_.data(), k, i);
           st.R(i, i) = 2.0 * (config_.R[i] + config_.S[i]);
           st.r[i] = 2.0 * config_.R[i] * u[i] + 2.0 * config_.S[i] * du;
           if (k > 0) {
@@ -595,8 +599,7 @@ class MpcNlp final : public MpcNlpBase {
       model_.Step(&z_[X(k)], &z_[U(k)], &z_[X(k + 1)]);
       for (int i = 0; i < kNx; ++i) {
         double& v = z_[X(k + 1) + i];
-        v = std::clamp(v, std::min(config_.state_min[i], par_.x0[i]),
-                       std::max(config_.state_max[i], par_.x0[i]));
+        v = std::clamp(v, StateLower(i), StateUpper(i));
       }
     }
   }
