@@ -13,6 +13,8 @@ constexpr double kFractionToBoundary = 0.995;
 
 // Per-stage data of one interior-point iteration: the factorization of the Newton system's
 // Riccati recursion (fixed for predictor and corrector) and the vectors of one solve with it.
+// The intermediates live here too, so that their storage is reused across iterations instead of
+// allocated per stage and iteration.
 struct StageWork {
   Eigen::MatrixXd P;    // value-function Hessian at this stage
   Eigen::MatrixXd Hux;  // S~ + B' P_{k+1} A
@@ -26,6 +28,11 @@ struct StageWork {
   Eigen::VectorXd t, lambda, weight;  // inequality slacks, multipliers, lambda / t
   Eigen::VectorXd dx, du, dt, dlambda, pi;
   Eigen::VectorXd dt_aff, dlambda_aff;
+  // Intermediates of Factorize (W C, Q + C' W C, B' P_{k+1}, Huu before factorizing) and of
+  // Direction (the complementarity target, its condensed gradient term, the next stage's
+  // value-function gradient at the defect).
+  Eigen::MatrixXd wc, qt_hessian, bp, huu;
+  Eigen::VectorXd rc, v, g;
 };
 
 double StepToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
@@ -73,53 +80,55 @@ class Iteration {
       const OcpQpStage& s = qp_.stages[k];
       StageWork& z = work_[k];
       z.weight = w_.lambda[k].cwiseQuotient(z.t);
-      const Eigen::MatrixXd wc = z.weight.asDiagonal() * s.C;
-      const Eigen::MatrixXd qt = s.Q + s.C.transpose() * wc;
+      z.wc = z.weight.asDiagonal() * s.C;
+      z.qt_hessian = s.Q + s.C.transpose() * z.wc;
       if (k == n_) {
-        z.P = qt;
+        z.P = z.qt_hessian;
         continue;
       }
       const Eigen::MatrixXd& pn = work_[k + 1].P;
-      const Eigen::MatrixXd bp = s.B.transpose() * pn;
-      z.Hux = s.S + s.D.transpose() * wc + bp * s.A;
-      Eigen::MatrixXd huu = s.R + s.D.transpose() * z.weight.asDiagonal() * s.D + bp * s.B;
-      z.Huu.compute(huu);
+      z.bp = s.B.transpose() * pn;
+      z.Hux = s.S + s.D.transpose() * z.wc + z.bp * s.A;
+      z.huu = s.R + s.D.transpose() * z.weight.asDiagonal() * s.D + z.bp * s.B;
+      z.Huu.compute(z.huu);
       // Near convergence the barrier weights span many orders of magnitude and the recursion's
       // Schur complements lose their last digits: a reduced Hessian that should be positive
       // definite can come out marginally not. A growing diagonal shift (relative to its size)
       // recovers the direction; a genuinely indefinite one stays indefinite and is reported.
-      const double size = 1.0 + huu.cwiseAbs().maxCoeff();
+      const double size = 1.0 + z.huu.cwiseAbs().maxCoeff();
       for (double shift = 1e-12; z.Huu.info() != Eigen::Success && shift <= 1e-8; shift *= 100) {
-        z.Huu.compute(huu + Eigen::MatrixXd::Identity(huu.rows(), huu.cols()) * (shift * size));
+        z.Huu.compute(z.huu +
+                      Eigen::MatrixXd::Identity(z.huu.rows(), z.huu.cols()) * (shift * size));
       }
       if (z.Huu.info() != Eigen::Success) return k;
       z.K = -z.Huu.solve(z.Hux);
       if (k == 0) continue;  // x_0 is fixed: its value function is never needed
-      z.P = qt + s.A.transpose() * pn * s.A + z.Hux.transpose() * z.K;
+      z.P = z.qt_hessian + s.A.transpose() * pn * s.A + z.Hux.transpose() * z.K;
       z.P = 0.5 * (z.P + z.P.transpose()).eval();
     }
     return -1;
   }
 
   // One Newton direction for the complementarity target lambda t = target (per row: `rc` is
-  // lambda t + correction - sigma mu). Fills dx, du, dt, dlambda, pi.
+  // lambda t + correction - sigma mu, computed once in the backward pass and used again in the
+  // forward one). Fills dx, du, dt, dlambda, pi.
   void Direction(double sigma_mu, bool corrector) {
     for (int k = n_; k >= 0; --k) {
       const OcpQpStage& s = qp_.stages[k];
       StageWork& z = work_[k];
-      Eigen::VectorXd rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
-      if (corrector) rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
-      const Eigen::VectorXd v = (rc + w_.lambda[k].cwiseProduct(z.ri)).cwiseQuotient(z.t);
-      z.qt = z.rd_x + s.C.transpose() * v;
-      z.rt = z.rd_u + s.D.transpose() * v;
+      z.rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
+      if (corrector) z.rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
+      z.v = (z.rc + w_.lambda[k].cwiseProduct(z.ri)).cwiseQuotient(z.t);
+      z.qt = z.rd_x + s.C.transpose() * z.v;
+      z.rt = z.rd_u + s.D.transpose() * z.v;
       if (k == n_) {
         z.p = z.qt;
         continue;
       }
       const StageWork& next = work_[k + 1];
-      const Eigen::VectorXd g = next.P * z.defect + next.p;
-      z.kk = -z.Huu.solve(z.rt + s.B.transpose() * g);
-      if (k > 0) z.p = z.qt + s.A.transpose() * g + z.Hux.transpose() * z.kk;
+      z.g = next.P * z.defect + next.p;
+      z.kk = -z.Huu.solve(z.rt + s.B.transpose() * z.g);
+      if (k > 0) z.p = z.qt + s.A.transpose() * z.g + z.Hux.transpose() * z.kk;
     }
     work_[0].dx = Eigen::VectorXd::Zero(qp_.x0.size());
     for (int k = 0; k <= n_; ++k) {
@@ -134,9 +143,7 @@ class Iteration {
         z.du.resize(0);
       }
       z.dt = s.C * z.dx + s.D * z.du + z.ri;
-      Eigen::VectorXd rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
-      if (corrector) rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
-      z.dlambda = -(rc + w_.lambda[k].cwiseProduct(z.dt)).cwiseQuotient(z.t);
+      z.dlambda = -(z.rc + w_.lambda[k].cwiseProduct(z.dt)).cwiseQuotient(z.t);
     }
   }
 
