@@ -28,8 +28,8 @@ double Route::Project(const Vec3& p, double from, double window, double* distanc
   }
   from = std::clamp(from, 0.0, length());
   const double to = from + window;
-  for (size_t i = 0; i + 1 < poses_.size(); ++i) {
-    if (arc_[i + 1] < from) continue;
+  // The first segment reaching `from` ends at the first pose at or beyond it.
+  for (size_t i = std::max<size_t>(FirstPoseFrom(from), 1) - 1; i + 1 < poses_.size(); ++i) {
     if (arc_[i] > to) break;
     const Vec3& a = poses_[i].position;
     const Vec3 ab = poses_[i + 1].position - a;
@@ -43,6 +43,10 @@ double Route::Project(const Vec3& p, double from, double window, double* distanc
   }
   if (distance != nullptr) *distance = best_d;
   return best_s;
+}
+
+size_t Route::FirstPoseFrom(double s) const {
+  return static_cast<size_t>(std::lower_bound(arc_.begin(), arc_.end(), s) - arc_.begin());
 }
 
 Vec3 Route::PositionAt(double s) const {

@@ -26,6 +26,8 @@ class Route {
   double length() const { return arc_.empty() ? 0.0 : arc_.back(); }
   // Arc length at poses()[i].
   double ArcAt(size_t i) const { return arc_[i]; }
+  // The index of the first pose at arc length >= s (poses().size() when none is).
+  size_t FirstPoseFrom(double s) const;
 
   // The arc length of the route point nearest `p` among the segments that overlap
   // [from, from + window]; `distance` (if given) receives the distance to it.

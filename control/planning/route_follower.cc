@@ -91,10 +91,8 @@ int RouteFollower::BlockingObstacle(const ObstacleStates& obstacles) const {
   for (const ObstacleState& o : obstacles) {
     if (o.motion_velocity.isZero()) continue;  // planned around already
     const ObstacleStates one{o};
-    for (size_t i = 0; i < route_.poses().size(); ++i) {
-      const double s = route_.ArcAt(i);
-      if (s < progress_) continue;
-      if (s > progress_ + spec_.replan.ahead) break;
+    for (size_t i = route_.FirstPoseFrom(progress_); i < route_.poses().size(); ++i) {
+      if (route_.ArcAt(i) > progress_ + spec_.replan.ahead) break;
       const RoutePose& p = route_.poses()[i];
       if (planner_->Clearance(p.position, p.heading, one) < margin) return o.id;
     }
