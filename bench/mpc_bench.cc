@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "control/mpc/mpc_controller.h"
 #include "engine/sim/simulation.h"
@@ -57,28 +58,31 @@ void ClosedLoop(benchmark::State& state, const std::string& world_file, double s
   }
 }
 
-BENCHMARK_CAPTURE(ClosedLoop, horizontal_p15_static_c, "worlds/paper/static_c.yaml", 60.0, "ipopt")
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(ClosedLoop, model3d_p10_3d_a, "worlds/paper/3d_a.yaml", 60.0, "ipopt")
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(ClosedLoop, tracking6dof_p20_spiral_feasible,
-                  "worlds/paper/track_spiral_feasible.yaml", 40.0, "ipopt")
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-// The same loops with one SQP step per period on the structured QP (controller.mpc.solver).
-BENCHMARK_CAPTURE(ClosedLoop, sqp_rti_horizontal_p15_static_c, "worlds/paper/static_c.yaml", 60.0,
-                  "sqp_rti")
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(ClosedLoop, sqp_rti_model3d_p10_3d_a, "worlds/paper/3d_a.yaml", 60.0, "sqp_rti")
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(ClosedLoop, sqp_rti_tracking6dof_p20_spiral_feasible,
-                  "worlds/paper/track_spiral_feasible.yaml", 40.0, "sqp_rti")
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+// The three models' loops, each with Ipopt to convergence and with one SQP step per period on
+// the structured QP (controller.mpc.solver); registered as ClosedLoop/<name> and
+// ClosedLoop/sqp_rti_<name>.
+struct Case {
+  const char* name;
+  const char* world;
+  double seconds;
+};
+constexpr Case kCases[] = {
+    {"horizontal_p15_static_c", "worlds/paper/static_c.yaml", 60.0},
+    {"model3d_p10_3d_a", "worlds/paper/3d_a.yaml", 60.0},
+    {"tracking6dof_p20_spiral_feasible", "worlds/paper/track_spiral_feasible.yaml", 40.0},
+};
+
+void RegisterClosedLoops() {
+  const std::pair<const char*, const char*> solvers[] = {{"ipopt", ""}, {"sqp_rti", "sqp_rti_"}};
+  for (const auto& [solver, prefix] : solvers) {
+    for (const Case& c : kCases) {
+      benchmark::RegisterBenchmark((std::string("ClosedLoop/") + prefix + c.name).c_str(),
+                                   ClosedLoop, std::string(c.world), c.seconds, std::string(solver))
+          ->Iterations(1)
+          ->Unit(benchmark::kSecond);
+    }
+  }
+}
 
 }  // namespace
 }  // namespace auvsim
@@ -94,6 +98,7 @@ int main(int argc, char** argv) {
     }
   }
   argc = kept;
+  auvsim::RegisterClosedLoops();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
