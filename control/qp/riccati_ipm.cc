@@ -14,7 +14,8 @@ constexpr double kFractionToBoundary = 0.995;
 // Per-stage data of one interior-point iteration: the factorization of the Newton system's
 // Riccati recursion (fixed for predictor and corrector) and the vectors of one solve with it.
 // The intermediates live here too, so that their storage is reused across iterations instead of
-// allocated per stage and iteration.
+// allocated per stage and iteration (assigned with noalias(): evaluated in place, the arithmetic
+// of the local they replace).
 struct StageWork {
   Eigen::MatrixXd P;    // value-function Hessian at this stage
   Eigen::MatrixXd Hux;  // S~ + B' P_{k+1} A
@@ -80,16 +81,16 @@ class Iteration {
       const OcpQpStage& s = qp_.stages[k];
       StageWork& z = work_[k];
       z.weight = w_.lambda[k].cwiseQuotient(z.t);
-      z.wc = z.weight.asDiagonal() * s.C;
-      z.qt_hessian = s.Q + s.C.transpose() * z.wc;
+      z.wc.noalias() = z.weight.asDiagonal() * s.C;
+      z.qt_hessian.noalias() = s.Q + s.C.transpose() * z.wc;
       if (k == n_) {
         z.P = z.qt_hessian;
         continue;
       }
       const Eigen::MatrixXd& pn = work_[k + 1].P;
-      z.bp = s.B.transpose() * pn;
+      z.bp.noalias() = s.B.transpose() * pn;
       z.Hux = s.S + s.D.transpose() * z.wc + z.bp * s.A;
-      z.huu = s.R + s.D.transpose() * z.weight.asDiagonal() * s.D + z.bp * s.B;
+      z.huu.noalias() = s.R + s.D.transpose() * z.weight.asDiagonal() * s.D + z.bp * s.B;
       z.Huu.compute(z.huu);
       // Near convergence the barrier weights span many orders of magnitude and the recursion's
       // Schur complements lose their last digits: a reduced Hessian that should be positive
@@ -126,7 +127,7 @@ class Iteration {
         continue;
       }
       const StageWork& next = work_[k + 1];
-      z.g = next.P * z.defect + next.p;
+      z.g.noalias() = next.P * z.defect + next.p;
       z.kk = -z.Huu.solve(z.rt + s.B.transpose() * z.g);
       if (k > 0) z.p = z.qt + s.A.transpose() * z.g + z.Hux.transpose() * z.kk;
     }
