@@ -5,42 +5,23 @@
 #include <cmath>
 #include <string>
 
-#include "control/models/horizontal_model.h"
-#include "control/mpc/mpc_nlp_impl.h"
+#include "tests/control/mpc/support/straight_run.h"
 
 namespace auvsim {
 namespace {
 
 constexpr int kHorizon = 8;
 
-// The horizontal model asked to run straight along x at 1.5 m/s from rest near the line.
-MpcConfig Config() {
-  MpcConfig c;
-  c.horizon = kHorizon;
-  c.Q = (Eigen::VectorXd(6) << 10, 1, 1, 1, 1, 5).finished();
-  c.R = Eigen::VectorXd::Constant(2, 0.01);
-  c.S = Eigen::VectorXd::Constant(2, 0.01);
-  c.state_min = Eigen::VectorXd::Constant(6, -kInf);
-  c.state_max = Eigen::VectorXd::Constant(6, kInf);
-  c.input_min = (Eigen::VectorXd(2) << 0, -0.2).finished();
-  c.input_max = (Eigen::VectorXd(2) << 9, 0.2).finished();
-  return c;
-}
+// The straight run from 1 m/s surge, 0.5 m off the line; rudder within 0.2 rad.
+MpcConfig Config() { return StraightRunConfig(kHorizon, 0.2, 0.01); }
 
 MpcParameters Parameters() {
-  MpcParameters p;
-  p.x0 = (Eigen::VectorXd(6) << 1.0, 0, 0, 0, 0.5, 0).finished();
-  p.u_prev = Eigen::VectorXd::Zero(2);
-  p.x_ref.assign(kHorizon + 1, (Eigen::VectorXd(6) << 1.5, 0, 0, 0, 0, 0).finished());
-  for (int k = 0; k <= kHorizon; ++k) p.x_ref[k][3] = 1.5 * 0.1 * k;
-  p.obstacles.assign(kHorizon + 1, {});
-  return p;
+  return StraightRunParameters(kHorizon, (Eigen::VectorXd(6) << 1.0, 0, 0, 0, 0.5, 0).finished(),
+                               Eigen::VectorXd::Zero(2));
 }
 
 MpcSolver Solver(const IpoptSpec& options = {}) {
-  Ipopt::SmartPtr<MpcNlpBase> nlp =
-      new MpcNlp<HorizontalModel>(HorizontalModel(Remus100Coefficients{}, 0.1), Config());
-  return MpcSolver(nlp, options);
+  return MpcSolver(HorizontalNlp(Config()), options);
 }
 
 TEST(MpcSolver, SolvesASmallProblemFromAColdStart) {

@@ -7,9 +7,8 @@
 
 #include <cmath>
 
-#include "control/models/horizontal_model.h"
-#include "control/mpc/mpc_nlp_impl.h"
 #include "control/mpc/mpc_solver.h"
+#include "tests/control/mpc/support/straight_run.h"
 
 namespace auvsim {
 namespace {
@@ -20,17 +19,9 @@ constexpr int kHorizon = 10;
 // avoidance side is unique, too close to be cleared within the horizon (the slack carries the
 // rest, as in a tight turn); two hull balls, the CBF form with gamma 0.5.
 MpcConfig Config() {
-  MpcConfig c;
-  c.horizon = kHorizon;
-  c.Q = (Eigen::VectorXd(6) << 10, 1, 1, 1, 1, 5).finished();
-  c.R = Eigen::VectorXd::Constant(2, 0.01);
-  c.S = Eigen::VectorXd::Constant(2, 0.1);
-  c.state_min = Eigen::VectorXd::Constant(6, -kInf);
-  c.state_max = Eigen::VectorXd::Constant(6, kInf);
+  MpcConfig c = StraightRunConfig(kHorizon, 0.4, 0.1);
   c.state_min[2] = -0.3;
   c.state_max[2] = 0.3;
-  c.input_min = (Eigen::VectorXd(2) << 0, -0.4).finished();
-  c.input_max = (Eigen::VectorXd(2) << 9, 0.4).finished();
   c.obstacle_slots = 1;
   c.ball_offsets = {-0.3, 0.3};
   c.cbf_gamma = 0.5;
@@ -39,11 +30,9 @@ MpcConfig Config() {
 }
 
 MpcParameters Parameters() {
-  MpcParameters p;
-  p.x0 = (Eigen::VectorXd(6) << 1.5, 0, 0, 0, 0.0, 0).finished();
-  p.u_prev = (Eigen::VectorXd(2) << 2.0, 0.0).finished();
-  p.x_ref.assign(kHorizon + 1, (Eigen::VectorXd(6) << 1.5, 0, 0, 0, 0, 0).finished());
-  for (int k = 0; k <= kHorizon; ++k) p.x_ref[k][3] = 1.5 * 0.1 * k;
+  MpcParameters p =
+      StraightRunParameters(kHorizon, (Eigen::VectorXd(6) << 1.5, 0, 0, 0, 0.0, 0).finished(),
+                            (Eigen::VectorXd(2) << 2.0, 0.0).finished());
   StageObstacle o;
   o.enabled = true;
   o.planar = true;
@@ -55,14 +44,12 @@ MpcParameters Parameters() {
 }
 
 MpcSolver Solver(MpcSolverKind kind) {
-  Ipopt::SmartPtr<MpcNlpBase> nlp =
-      new MpcNlp<HorizontalModel>(HorizontalModel(Remus100Coefficients{}, 0.1), Config());
   IpoptSpec options;
   options.tol = 1e-9;
   options.acceptable_tol = 1e-9;  // Ipopt's reference solved tightly, not to acceptable level
   options.max_iter = 500;
   options.max_cpu_time = 100;
-  return MpcSolver(nlp, options, kind);
+  return MpcSolver(HorizontalNlp(Config()), options, kind);
 }
 
 double PlanDistance(const MpcNlpBase& a, const MpcNlpBase& b) {
