@@ -11,8 +11,8 @@
 
 #include "control/depth_autopilot.h"
 #include "control/models/horizontal_model.h"
-#include "control/models/model_3d.h"
 #include "control/models/model_coefficients.h"
+#include "control/models/three_d_model.h"
 #include "control/models/tracking_inversion.h"
 #include "control/models/tracking_model.h"
 #include "engine/common/types.h"
@@ -38,7 +38,7 @@ decltype(auto) WithNominalModel(const WorldSpec& spec, F&& f) {
     case PredictionModel::kHorizontal:
       return f(HorizontalModel(coeffs, period));
     case PredictionModel::k3d:
-      return f(Model3d(coeffs, period));
+      return f(ThreeDModel(coeffs, period));
   }
   throw std::logic_error("WithNominalModel: a prediction model without a registry entry");
 }

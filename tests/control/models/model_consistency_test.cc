@@ -10,8 +10,8 @@
 #include <Eigen/Geometry>
 
 #include "control/models/horizontal_model.h"
-#include "control/models/model_3d.h"
 #include "control/models/model_coefficients.h"
+#include "control/models/three_d_model.h"
 #include "control/models/tracking_model.h"
 #include "engine/plant/remus100_model.h"
 
@@ -20,12 +20,12 @@ namespace {
 
 class ModelConsistencyTest : public ::testing::TestWithParam<double> {};
 
-TEST_P(ModelConsistencyTest, Model3dForcesMatchThePlant) {
+TEST_P(ModelConsistencyTest, ThreeDModelForcesMatchThePlant) {
   const double rho = GetParam();
   Remus100Coefficients c;
   c.B = 310.0;  // W != B so the hydrostatic terms are exercised
   const Remus100Model plant(c, rho, true);
-  const Model3d model(DensityScaled(c, rho), 0.1);
+  const ThreeDModel model(DensityScaled(c, rho), 0.1);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(-0.5, 0.5);
   const int dof[5] = {0, 1, 2, 4, 5};

@@ -145,7 +145,7 @@ TEST(MpcClosedLoopTest, SqpRtiAvoidsTheCylinderWithTheRealHullAndReachesTheGoal)
   EXPECT_EQ(r.mpc["failures"], 0);
 }
 
-TEST(MpcClosedLoopTest, Model3dAvoidsAnEllipsoidAndReachesADeeperGoal) {
+TEST(MpcClosedLoopTest, ThreeDModelAvoidsAnEllipsoidAndReachesADeeperGoal) {
   LoopResult r = RunLoop(R"(
 vehicle:
   coefficients: {B: 299.0}  # neutral, as in worlds/paper/3d.base.yaml

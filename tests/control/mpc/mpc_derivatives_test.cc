@@ -17,7 +17,7 @@
 #include "control/gp_mpc/gp_residual_model.h"
 #include "control/gp_mpc/residual_training.h"
 #include "control/models/horizontal_model.h"
-#include "control/models/model_3d.h"
+#include "control/models/three_d_model.h"
 #include "control/models/tracking_model.h"
 #include "control/mpc/mpc_nlp_impl.h"
 #include "engine/spec/world_spec.h"
@@ -177,9 +177,9 @@ TEST(MpcDerivativesTest, HorizontalModelMatchesFiniteDifferences) {
   CheckDerivatives(HorizontalModel(Remus100Coefficients{}, 0.1), true);
 }
 
-TEST(MpcDerivativesTest, Model3dMatchesFiniteDifferences) {
+TEST(MpcDerivativesTest, ThreeDModelMatchesFiniteDifferences) {
   // 0.2 s: two Euler substeps, so the composition is checked as well.
-  CheckDerivatives(Model3d(Remus100Coefficients{}, 0.2), false);
+  CheckDerivatives(ThreeDModel(Remus100Coefficients{}, 0.2), false);
 }
 
 // A smooth synthetic residual GP for `mpc_model`'s layout, on inputs in [-1.3, 1.3] (where

@@ -1,4 +1,4 @@
-#include "control/models/model_3d.h"
+#include "control/models/three_d_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 namespace auvsim {
 
-Model3d::Model3d(const Remus100Coefficients& c, double period)
+ThreeDModel::ThreeDModel(const Remus100Coefficients& c, double period)
     : c_(c),
       period_(period),
       substeps_(std::max(1, static_cast<int>(std::ceil(period / 0.1 - 1e-9)))),

@@ -15,7 +15,7 @@
 
 namespace auvsim {
 
-class Model3d {
+class ThreeDModel {
  public:
   static constexpr int kNx = 10;
   static constexpr int kNu = 3;
@@ -23,7 +23,7 @@ class Model3d {
   static constexpr std::array<int, 10> kActive = {0, 1, 2, 3, 4, 8, 9, 10, 11, 12};
   static constexpr std::array<int, 5> kPose = {5, 6, 7, 8, 9};
 
-  Model3d(const Remus100Coefficients& c, double period);
+  ThreeDModel(const Remus100Coefficients& c, double period);
   double period() const { return period_; }
 
   template <class S>
