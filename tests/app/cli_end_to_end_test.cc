@@ -38,19 +38,9 @@ fs::path WriteWorld(const fs::path& dir, const std::string& name, const std::str
   return file;
 }
 
-// A short turn with a GM current and measurement noise, so the seed matters.
-const char* kTurn = R"(
-vehicle:
-  coefficients: {B: 299}
-  initial: {u: 1.5, z: 10}
-environment:
-  current: {velocity: [0.1, 0, 0], gauss_markov: {time_constant: 5, sigma: 0.05}}
-noise: {measurement_variance: 1.0e-5, seed: 3}
-mission: {duration: 20}
-controller:
-  kind: open_loop
-  schedule: [{t: 0, inputs: [3.86, 0.0698, 0]}]
-)";
+// tests/app/data/noisy_turn.yaml, 20 s long.
+const std::string kTurn =
+    testing::SourceFileText("tests/app/data/noisy_turn.yaml") + "mission: {duration: 20}\n";
 
 TEST(CliEndToEnd, SameWorldAndSeedGiveBitIdenticalTrajectories) {
   const fs::path dir = FreshTestDir();

@@ -40,20 +40,9 @@ int Auvsim(const std::vector<std::string>& args, const fs::path& dir, const std:
   return RunAuvsim(args, dir / log, dir);
 }
 
-// A short open-loop turn with a Gauss-Markov current and measurement noise: fast, and the seed
-// changes the trajectory.
-const char* kTurn = R"(name: turn
-vehicle:
-  coefficients: {B: 299}
-  initial: {u: 1.5, z: 10}
-environment:
-  current: {velocity: [0.1, 0, 0], gauss_markov: {time_constant: 5, sigma: 0.05}}
-noise: {measurement_variance: 1.0e-5, seed: 3}
-mission: {duration: 4}
-controller:
-  kind: open_loop
-  schedule: [{t: 0, inputs: [3.86, 0.0698, 0]}]
-)";
+// tests/app/data/noisy_turn.yaml, 4 s long.
+const std::string kTurn =
+    testing::SourceFileText("tests/app/data/noisy_turn.yaml") + "mission: {duration: 4}\n";
 
 fs::path Write(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;

@@ -21,18 +21,9 @@ import sys
 import tempfile
 import time
 
-TURN = """name: turn
-vehicle:
-  coefficients: {B: 299}
-  initial: {u: 1.5, z: 10}
-environment:
-  current: {velocity: [0.1, 0, 0], gauss_markov: {time_constant: 5, sigma: 0.05}}
-noise: {measurement_variance: 1.0e-5, seed: 3}
-mission: {duration: 4}
-controller:
-  kind: open_loop
-  schedule: [{t: 0, inputs: [3.86, 0.0698, 0]}]
-"""
+# tests/app/data/noisy_turn.yaml, 4 s long.
+TURN = (pathlib.Path(__file__).parent / "data" / "noisy_turn.yaml").read_text() + \
+    "mission: {duration: 4}\n"
 
 SWEEP_24 = """world: turn.yaml
 replicates: 4

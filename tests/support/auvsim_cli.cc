@@ -4,6 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <optional>
+#include <stdexcept>
+
 #include "engine/record/file_text.h"
 
 namespace auvsim::testing {
@@ -11,6 +14,13 @@ namespace auvsim::testing {
 namespace fs = std::filesystem;
 
 std::string ReadAll(const fs::path& file) { return ReadFileText(file).value_or(""); }
+
+std::string SourceFileText(const std::string& relative) {
+  const fs::path file = fs::path(AUVSIM_SOURCE_DIR) / relative;
+  std::optional<std::string> text = ReadFileText(file);
+  if (!text) throw std::runtime_error("cannot read test data " + file.string());
+  return *std::move(text);
+}
 
 pid_t SpawnAuvsim(const std::vector<std::string>& args, const fs::path& log, const fs::path& cwd) {
   // Everything the child needs is prepared before fork: after it only async-signal-safe calls.

@@ -12,6 +12,9 @@ namespace auvsim::testing {
 
 // The whole file, or "" when it cannot be read (the assertion that follows says what is missing).
 std::string ReadAll(const std::filesystem::path& file);
+// A file of the source tree (e.g. "tests/app/data/noisy_turn.yaml"), whole; throws
+// std::runtime_error naming it when it cannot be read.
+std::string SourceFileText(const std::string& relative);
 
 // Starts auvsim with `args` in `cwd` (the test's own folder when empty), its stdout and
 // stderr into `log`; returns the pid.
