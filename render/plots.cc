@@ -34,6 +34,7 @@ enum Palette : int {
   kBrown,
   kObstacleFill,  // an obstacle's cut at the path's depth
   kSand,          // the seabed
+  kRoute,         // the route planner's route
   kPaletteSize
 };
 constexpr int kRunColors[] = {kBlue, kRed, kGreen, kOrange, kMagenta, kCyan, kBrown, kGrey};
@@ -83,10 +84,10 @@ std::vector<fs::path> Figure(const fs::path& stem, const std::function<void()>& 
     plsdev(device);
     plsfnam(file.c_str());
     plspage(0, 0, kFigureWidth, kFigureHeight, 0, 0);
-    const int palette[kPaletteSize][3] = {{255, 255, 255}, {20, 20, 20},    {214, 39, 40},
-                                          {31, 119, 180},  {44, 160, 44},   {255, 127, 14},
-                                          {200, 60, 180},  {23, 190, 207},  {127, 127, 127},
-                                          {140, 86, 75},   {244, 182, 170}, {222, 205, 160}};
+    const int palette[kPaletteSize][3] = {
+        {255, 255, 255}, {20, 20, 20},    {214, 39, 40},  {31, 119, 180},  {44, 160, 44},
+        {255, 127, 14},  {200, 60, 180},  {23, 190, 207}, {127, 127, 127}, {140, 86, 75},
+        {244, 182, 170}, {222, 205, 160}, {230, 159, 0}};
     plscmap0n(kPaletteSize);
     for (int i = 0; i < kPaletteSize; ++i) {
       plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
@@ -197,6 +198,30 @@ std::vector<Vec3> Positions(const TrajectoryRecord& trajectory) {
   std::vector<Vec3> out;
   for (const VehicleState& s : trajectory.states) out.push_back(s.position);
   return out;
+}
+
+// The planner's routes as `draw(points, style, width)` calls: the last one (in force at the
+// end of the run) solid and wide, the ones it replaced dotted.
+void ForEachRoute(const RunRecord& record,
+                  const std::function<void(const PlanStep&, int, double)>& draw) {
+  for (size_t i = 0; i < record.routes.size(); ++i) {
+    const bool last = i + 1 == record.routes.size();
+    draw(record.routes[i], last ? 1 : 3, last ? 2.0 : 1.0);
+  }
+}
+
+// Legend entries for the routes of `records`.
+void AddRouteLegend(const std::vector<const RunRecord*>& records, std::vector<std::string>* labels,
+                    std::vector<int>* colors, std::vector<int>* styles) {
+  bool any = false, replanned = false;
+  for (const RunRecord* record : records) {
+    any = any || !record->routes.empty();
+    replanned = replanned || record->routes.size() > 1;
+  }
+  if (any) labels->push_back("planned route"), colors->push_back(kRoute), styles->push_back(1);
+  if (replanned) {
+    labels->push_back("replaced route"), colors->push_back(kRoute), styles->push_back(3);
+  }
 }
 
 // Where the path passes an obstacle: the row whose x-y position is nearest the obstacle's
@@ -431,6 +456,10 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
       x.Add(Component(run.record->trajectory.reference, 0));
       y.Add(Component(run.record->trajectory.reference, 1));
     }
+    for (const PlanStep& route : run.record->routes) {
+      x.Add(Component(route.points, 0));
+      y.Add(Component(route.points, 1));
+    }
     DrawTopViewExtras(*run.record, *run.world, &x, &y, true);
   }
   const Range xp = x.Padded(), yp = y.Padded();
@@ -440,6 +469,9 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
   for (const PlotRun& run : runs) {
     for (const VehicleState& state : run.record->trajectory.states) {
       drawn.emplace_back(state.position.x(), state.position.y());
+    }
+    for (const PlanStep& route : run.record->routes) {
+      for (const Vec3& p : route.points) drawn.emplace_back(p.x(), p.y());
     }
     for (size_t i = 0; i < run.world->spec.obstacles.size(); ++i) {
       const ClosestPass pass = FindClosestPass(*run.world, *run.record, static_cast<int>(i));
@@ -454,6 +486,9 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
     if (trajectory.has_reference() && (i == 0 || runs.size() > 1)) {
       Line(Component(trajectory.reference, 0), Component(trajectory.reference, 1), kInk, 2, 1.5);
     }
+    ForEachRoute(*runs[i].record, [](const PlanStep& route, int style, double width) {
+      Line(Component(route.points, 0), Component(route.points, 1), kRoute, style, width);
+    });
     const std::vector<Vec3> path = Positions(trajectory);
     Line(Component(path, 0), Component(path, 1), color);
     Marker(path.front().x(), path.front().y(), color, 4);
@@ -467,6 +502,9 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
     colors.push_back(kInk);
     styles.push_back(2);
   }
+  std::vector<const RunRecord*> records;
+  for (const PlotRun& run : runs) records.push_back(run.record);
+  AddRouteLegend(records, &labels, &colors, &styles);
   if (!runs.front().world->spec.obstacles.empty()) {
     labels.insert(labels.end(), {"obstacle cut at the path's depth", "obstacle outline"});
     colors.insert(colors.end(), {kRed, kGrey});
@@ -520,6 +558,9 @@ void DrawPath3d(const RunRecord& record, const World& world, const std::string& 
   const auto add = [&](const Vec3& p) { x.Add(p.x()), y.Add(p.y()), h.Add(-p.z()); };
   for (const Vec3& p : path) add(p);
   for (const Vec3& p : trajectory.reference) add(p);
+  for (const PlanStep& route : record.routes) {
+    for (const Vec3& p : route.points) add(p);
+  }
   if (spec.mission.goal) add(spec.mission.goal->position);
   for (size_t i = 0; i < spec.obstacles.size(); ++i) {
     wireframes.push_back(Wireframe(FindClosestPass(world, record, static_cast<int>(i)).obstacle));
@@ -564,6 +605,9 @@ void DrawPath3d(const RunRecord& record, const World& world, const std::string& 
   for (const auto& [id, track] : record.obstacle_tracks)
     Line3(track.positions, kGrey, 3, 1.0, -1.0);
   if (trajectory.has_reference()) Line3(trajectory.reference, kInk, 2, 1.5, -1.0);
+  ForEachRoute(record, [](const PlanStep& route, int style, double width) {
+    Line3(route.points, kRoute, style, width, -1.0);
+  });
   // The path's shadow on the floor of the box and drop lines down to it make its depth read.
   std::vector<Vec3> shadow;
   for (const Vec3& p : path) shadow.emplace_back(p.x(), p.y(), -hr.lo);
@@ -591,7 +635,22 @@ void DrawPath3d(const RunRecord& record, const World& world, const std::string& 
     labels.push_back("seabed"), colors.push_back(kSand), styles.push_back(1);
   if (trajectory.has_reference())
     labels.push_back("reference"), colors.push_back(kInk), styles.push_back(2);
+  AddRouteLegend({&record}, &labels, &colors, &styles);
   Legend(labels, colors, styles);
+}
+
+// A route's points as distances along the path: it starts where the vehicle was when it was
+// planned (`s` is the path's arc length per trajectory row).
+std::vector<double> RouteDistances(const PlanStep& route, const TrajectoryRecord& trajectory,
+                                   const std::vector<double>& s) {
+  const auto row = std::lower_bound(trajectory.t.begin(), trajectory.t.end(), route.t);
+  double at = s.empty() ? 0.0 : s[std::min<size_t>(row - trajectory.t.begin(), s.size() - 1)];
+  std::vector<double> out;
+  for (size_t k = 0; k < route.points.size(); ++k) {
+    if (k > 0) at += (route.points[k] - route.points[k - 1]).norm();
+    out.push_back(at);
+  }
+  return out;
 }
 
 // Depth vs distance along the path, depth growing downwards, with each obstacle's vertical
@@ -608,6 +667,10 @@ void DrawDepthProfile(const RunRecord& record, const World& world, const std::st
   sr.Add(s);
   zr.Add(Component(path, 2));
   for (const Vec3& p : trajectory.reference) zr.Add(p.z());
+  for (const PlanStep& route : record.routes) {
+    sr.Add(RouteDistances(route, trajectory, s));
+    zr.Add(Component(route.points, 2));
+  }
   for (size_t i = 0; i < world.spec.obstacles.size(); ++i) {
     Span span;
     const auto close = [&] {
@@ -657,6 +720,9 @@ void DrawDepthProfile(const RunRecord& record, const World& world, const std::st
   if (trajectory.has_reference()) {
     Line(s, Component(trajectory.reference, 2), kInk, 2, 1.5);
   }
+  ForEachRoute(record, [&](const PlanStep& route, int style, double width) {
+    Line(RouteDistances(route, trajectory, s), Component(route.points, 2), kRoute, style, width);
+  });
   Line(s, Component(path, 2), kBlue, 1, 2.5);
   if (const int row = MinClearanceRow(trajectory); row >= 0) {
     Marker(s[row], path[row].z(), kMagenta, 17, 1.2);
@@ -666,6 +732,7 @@ void DrawDepthProfile(const RunRecord& record, const World& world, const std::st
   std::vector<int> colors = {kBlue}, styles = {1};
   if (trajectory.has_reference())
     labels.push_back("reference"), colors.push_back(kInk), styles.push_back(2);
+  AddRouteLegend({&record}, &labels, &colors, &styles);
   labels.push_back("obstacle above/below the path"), colors.push_back(kRed), styles.push_back(1);
   if (std::isfinite(seabed))
     labels.push_back("seabed"), colors.push_back(kBrown), styles.push_back(1);

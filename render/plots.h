@@ -13,6 +13,7 @@
 //   states       u, v, w, r, q, psi, theta, z vs time with the MPC's state bounds (Fig. 8, 10, 12)
 //   inputs       actuator inputs vs time with the actuation limits
 //   tracking_error  |p - p_ref| and per-axis errors vs time, when a reference exists (Fig. 4, 6)
+// The path figures also draw the route planner's routes (route.csv) when the run has one.
 // Comparison plots overlay several runs (paths and states).
 
 #include <filesystem>

@@ -21,6 +21,7 @@ constexpr Color kGoalColor{0.25f, 0.95f, 0.35f, 0.35f};
 constexpr Color kTrailColor{0.35f, 0.95f, 1.0f, 1.0f};
 constexpr Color kReferenceColor{1.0f, 1.0f, 1.0f, 1.0f};
 constexpr Color kPlanColor{1.0f, 0.3f, 0.9f, 1.0f};
+constexpr Color kRouteColor{1.0f, 0.72f, 0.1f, 1.0f};
 constexpr Color kGaugeSafe{0.35f, 0.95f, 0.45f, 1.0f};
 constexpr Color kGaugeNear{1.0f, 0.7f, 0.2f, 1.0f};
 constexpr Color kGaugeUnsafe{1.0f, 0.25f, 0.2f, 1.0f};
@@ -298,6 +299,9 @@ void SceneBuilder::AddConstraintShells(double time, Scene* scene) const {
 }
 
 void SceneBuilder::AddMissionMarkers(double time, Scene* scene) const {
+  if (const PlanStep* route = record_.RouteAt(time); route && route->points.size() >= 2) {
+    scene->lines.push_back({route->points, kRouteColor, 2.0f});
+  }
   if (reference_path_.size() >= 2) {
     scene->lines.push_back({reference_path_, kReferenceColor, 1.5f});
     if (world_.reference.active()) {

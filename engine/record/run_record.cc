@@ -105,18 +105,25 @@ Vec3 ObstacleTrack::PositionAt(double time) const {
   return positions[i] + s * (positions[i + 1] - positions[i]);
 }
 
-const PlanStep* RunRecord::PlanAt(double time) const {
-  const auto it = std::upper_bound(plan.begin(), plan.end(), time,
-                                   [](double value, const PlanStep& s) { return value < s.t; });
-  return it == plan.begin() ? nullptr : &*std::prev(it);
+namespace {
+
+// The last of `steps` (ordered by t) at or before `time`, or null.
+template <class Step>
+const Step* LastAtOrBefore(const std::vector<Step>& steps, double time) {
+  const auto it = std::upper_bound(steps.begin(), steps.end(), time,
+                                   [](double value, const Step& s) { return value < s.t; });
+  return it == steps.begin() ? nullptr : &*std::prev(it);
 }
 
+}  // namespace
+
+const PlanStep* RunRecord::PlanAt(double time) const { return LastAtOrBefore(plan, time); }
+
 const ConstraintStep* RunRecord::ConstraintsAt(double time) const {
-  const auto it =
-      std::upper_bound(constraints.begin(), constraints.end(), time,
-                       [](double value, const ConstraintStep& s) { return value < s.t; });
-  return it == constraints.begin() ? nullptr : &*std::prev(it);
+  return LastAtOrBefore(constraints, time);
 }
+
+const PlanStep* RunRecord::RouteAt(double time) const { return LastAtOrBefore(routes, time); }
 
 Vec3 RunRecord::ObstaclePositionAt(int id, double time, const Vec3& fallback) const {
   const auto it = obstacle_tracks.find(id);

@@ -70,6 +70,8 @@ struct RunRecord {
   // The last control step at or before `time`, or null.
   const PlanStep* PlanAt(double time) const;
   const ConstraintStep* ConstraintsAt(double time) const;
+  // The route in force at `time` (the last one planned at or before it), or null.
+  const PlanStep* RouteAt(double time) const;
   // Recorded position of obstacle `id` at `time`, or `fallback` when it was not recorded.
   Vec3 ObstaclePositionAt(int id, double time, const Vec3& fallback) const;
 };

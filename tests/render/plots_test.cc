@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "render/image.h"
 #include "tests/support/run_fixture.h"
 
@@ -14,11 +16,17 @@ namespace fs = std::filesystem;
 // extent in the depth profile).
 constexpr std::uint8_t kObstacleFill[3] = {244, 182, 170};
 
-int CountColour(const fs::path& png, const std::uint8_t (&rgb)[3]) {
+// The route's colour.
+constexpr std::uint8_t kRoute[3] = {230, 159, 0};
+
+// Pixels within `tolerance` of `rgb` in every channel.
+int CountColour(const fs::path& png, const std::uint8_t (&rgb)[3], int tolerance = 0) {
   const Image image = ReadPng(png);
   int n = 0;
   for (size_t i = 0; i < image.rgb.size(); i += 3) {
-    n += image.rgb[i] == rgb[0] && image.rgb[i + 1] == rgb[1] && image.rgb[i + 2] == rgb[2];
+    bool near = true;
+    for (int c = 0; c < 3; ++c) near = near && std::abs(image.rgb[i + c] - rgb[c]) <= tolerance;
+    n += near;
   }
   return n;
 }
@@ -70,6 +78,23 @@ TEST(Plots, DepthProfileOfADivingRunShowsTheObstacleItPassesOver) {
   WriteRunPlots(record, world, away);
   EXPECT_EQ(CountColour(away / "depth_profile.png", kObstacleFill), 0);
   EXPECT_TRUE(fs::exists(dir / "clearance.png"));
+}
+
+// A planned route (3 m to the side of the path, diving deeper) is drawn in the top view, the
+// 3-D path and the depth profile; a run without a planner has none of its colour anywhere.
+TEST(Plots, TheRouteIsDrawnInEveryPathFigure) {
+  RunRecord record = DivingOverTheRock();
+  World world = testing::MakeTestWorld();
+  world.spec.obstacles.clear();
+  const fs::path without = testing::FreshTestDir("_without");
+  WriteRunPlots(record, world, without);
+  record.routes.push_back({0.0, {Vec3(0, 6, 4), Vec3(15, 6, 8), Vec3(30, 6, 12)}});
+  const fs::path with = testing::FreshTestDir("_with");
+  WriteRunPlots(record, world, with);
+  for (const char* figure : {"top_view.png", "path_3d.png", "depth_profile.png"}) {
+    EXPECT_EQ(CountColour(without / figure, kRoute, 8), 0) << figure;
+    EXPECT_GT(CountColour(with / figure, kRoute, 8), 300) << figure;
+  }
 }
 
 }  // namespace

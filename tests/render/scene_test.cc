@@ -114,6 +114,28 @@ TEST_F(SceneTest, FinsFollowTheRecordedRudder) {
   EXPECT_LT((at_zero[2].linear() - at_three[2].linear()).norm(), 1e-9);  // stern = 0 throughout
 }
 
+// The planner's route in force is drawn from the time it was planned: none before the first,
+// the replanned one after a replan.
+TEST_F(SceneTest, DrawsTheRouteInForce) {
+  PlanStep first{0.5, {Vec3(0, 0, 5), Vec3(10, 2, 5)}};
+  PlanStep replanned{2.5, {Vec3(4, 0, 5), Vec3(6, 3, 5), Vec3(12, 3, 6)}};
+  record_.routes = {first, replanned};
+  const SceneBuilder builder(world_, record_);
+  using Lines = std::vector<std::vector<Vec3>>;
+  const auto routes_drawn = [&](double time) {
+    Lines drawn;
+    for (const ScenePolyline& line : builder.Build(time).lines) {
+      if (line.points == first.points || line.points == replanned.points) {
+        drawn.push_back(line.points);
+      }
+    }
+    return drawn;
+  };
+  EXPECT_EQ(routes_drawn(0.2), Lines{});
+  EXPECT_EQ(routes_drawn(1.0), Lines{first.points});
+  EXPECT_EQ(routes_drawn(3.0), Lines{replanned.points});
+}
+
 TEST_F(SceneTest, NoSeabedWhenInfiniteAndOptionalLayers) {
   world_.spec.environment.seabed_depth = kInf;
   SceneOptions options;

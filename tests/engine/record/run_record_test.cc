@@ -50,6 +50,28 @@ TEST(RunRecord, ReadsEveryFileOfARunDirectory) {
   EXPECT_EQ(record.ObstaclePositionAt(7, 1.0, Vec3(1, 2, 3)), Vec3(1, 2, 3));
   EXPECT_EQ(record.PlanAt(-1.0), nullptr);
   EXPECT_DOUBLE_EQ(record.PlanAt(0.25)->t, 0.2);
+  EXPECT_TRUE(record.routes.empty());  // no route.csv: the run had no planner
+  EXPECT_EQ(record.RouteAt(1.0), nullptr);
+}
+
+// route.csv holds every route the planner made, each at the time it was planned; the one in
+// force at t is the last planned at or before t.
+TEST(RunRecord, ReadsEveryRouteAndFindsTheOneInForce) {
+  const auto dir = testing::FreshTestDir();
+  testing::WriteTestRun(dir, 4.0, 10.0);
+  testing::WriteFile(dir / "route.csv",
+                     "t,index,x,y,z,psi\n0,0,0,0,5,0\n0,1,10,2,5,0.2\n"
+                     "2.5,0,4,0,5,0\n2.5,1,6,3,5,0.9\n2.5,2,12,3,6,0\n");
+  const RunRecord record = ReadRunRecord(dir);
+  ASSERT_EQ(record.routes.size(), 2u);
+  EXPECT_EQ(record.routes[0].points.size(), 2u);
+  ASSERT_EQ(record.routes[1].points.size(), 3u);
+  EXPECT_EQ(record.routes[1].points[2], Vec3(12, 3, 6));
+  EXPECT_EQ(record.RouteAt(-0.1), nullptr);
+  EXPECT_EQ(record.RouteAt(0.0), &record.routes[0]);
+  EXPECT_EQ(record.RouteAt(2.4), &record.routes[0]);
+  EXPECT_EQ(record.RouteAt(2.5), &record.routes[1]);
+  EXPECT_EQ(record.RouteAt(100.0), &record.routes[1]);
 }
 
 TEST(RunRecord, InterpolatesStatesAndWrapsAngles) {
