@@ -5,14 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
 
+#include "engine/record/file_text.h"
+#include "engine/record/metrics.h"
 #include "engine/record/run_schema.h"
 #include "render/html_page.h"
 
@@ -37,13 +37,6 @@ const std::vector<std::pair<std::string, std::string>> kPlotCaptions = {
 // A run.log longer than this is shown by its tail (the file itself stays linked).
 constexpr size_t kMaxLogBytes = 200 * 1024;
 
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string FormatNumber(double value) {
   if (!std::isfinite(value)) return std::isnan(value) ? "n/a" : (value > 0 ? "inf" : "-inf");
   char buffer[32];
@@ -61,25 +54,21 @@ std::string FormatValue(const Json& value) {
 
 // Every scalar of metrics.json with its dotted key ("mpc.solve_ms.median"); the expectations
 // and event lists have their own sections.
-void Flatten(const Json& object, const std::string& prefix,
-             std::vector<std::pair<std::string, HtmlCell>>* rows) {
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (prefix.empty() && (it.key() == "expectations" || it.key() == "collision_events")) continue;
-    if (it->is_object()) {
-      Flatten(*it, key, rows);
-    } else if (!it->is_array()) {
-      rows->push_back(
-          {key, it->is_number() ? HtmlCell::Number(FormatValue(*it)) : HtmlCell(FormatValue(*it))});
-    }
-  }
+std::vector<std::pair<std::string, HtmlCell>> MetricRows(const Json& metrics) {
+  std::vector<std::pair<std::string, HtmlCell>> rows;
+  ForEachMetricScalar(metrics, [&rows](const std::string& key, const Json& value) {
+    if (key.starts_with("expectations.")) return;
+    rows.push_back({key, value.is_number() ? HtmlCell::Number(FormatValue(value))
+                                           : HtmlCell(FormatValue(value))});
+  });
+  return rows;
 }
 
 Json ReadMetrics(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ReportError(file.string() + ": missing (not a finished run folder?)");
+  const std::optional<std::string> text = ReadFileText(file);
+  if (!text) throw ReportError(file.string() + ": missing (not a finished run folder?)");
   try {
-    Json metrics = Json::parse(in);
+    Json metrics = Json::parse(*text);
     if (!metrics.is_object()) {
       throw ReportError(file.string() + ": expected a JSON object, found " +
                         std::string(metrics.type_name()));
@@ -234,16 +223,14 @@ fs::path WriteRunReport(const fs::path& run_dir, const World& world) {
   for (const fs::path& plot : plots) page.Figure(fs::path("plots") / plot, PlotCaption(plot));
 
   page.Section("Metrics");
-  std::vector<std::pair<std::string, HtmlCell>> rows;
-  Flatten(metrics, "", &rows);
-  page.KeyValues(rows);
+  page.KeyValues(MetricRows(metrics));
   page.Link(run_schema::kMetricsFile, "metrics.json");
   page.Link(run_schema::kResolvedWorldFile, "world.resolved.yaml (the world as run)");
 
   page.Section("Run log");
   const fs::path log_file = run_dir / run_schema::kLogFile;
   if (fs::exists(log_file)) {
-    std::string log = ReadText(log_file);
+    std::string log = ReadFileText(log_file).value_or("");
     if (log.size() > kMaxLogBytes) {
       page.Paragraph("The last " + std::to_string(kMaxLogBytes / 1024) + " KiB of " +
                          std::to_string(log.size() / 1024) + " KiB:",

@@ -8,9 +8,10 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <vector>
+
+#include "engine/record/file_text.h"
 
 extern char** environ;
 
@@ -23,11 +24,9 @@ std::string FormatFps(double fps) {
   return s.str();
 }
 
-std::string ReadText(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+// The file without its trailing line breaks ("" when it cannot be read).
+std::string ReadTrimmed(const std::filesystem::path& file) {
+  std::string s = ReadFileText(file).value_or("");
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
   return s;
 }
@@ -174,7 +173,7 @@ bool VideoEncoder::Finish() {
   while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   pid_ = -1;
-  const std::string log = ReadText(stderr_file_);
+  const std::string log = ReadTrimmed(stderr_file_);
   const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && error_.empty();
   if (!ok) {
     const std::string how = WIFEXITED(status)

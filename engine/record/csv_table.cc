@@ -2,8 +2,9 @@
 
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
+
+#include "engine/record/file_text.h"
 
 namespace auvsim {
 namespace {
@@ -28,11 +29,9 @@ std::string Trim(const std::string& s) {
 
 CsvTable CsvTable::Read(const std::filesystem::path& file,
                         const std::set<std::string>& text_columns) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CsvError(file.string() + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), file.string(), text_columns);
+  const std::optional<std::string> text = ReadFileText(file);
+  if (!text) throw CsvError(file.string() + ": cannot open for reading");
+  return Parse(*text, file.string(), text_columns);
 }
 
 CsvTable CsvTable::Parse(const std::string& text, const std::string& display_name,
