@@ -200,13 +200,12 @@ std::vector<Vec3> Positions(const TrajectoryRecord& trajectory) {
   return out;
 }
 
-// The planner's routes as `draw(points, style, width)` calls: the last one (in force at the
-// end of the run) solid and wide, the ones it replaced dotted.
-void ForEachRoute(const RunRecord& record,
-                  const std::function<void(const PlanStep&, int, double)>& draw) {
+// The planner's routes as `draw(index into record.routes, style, width)` calls: the last one
+// (in force at the end of the run) solid and wide, the ones it replaced dotted.
+void ForEachRoute(const RunRecord& record, const std::function<void(size_t, int, double)>& draw) {
   for (size_t i = 0; i < record.routes.size(); ++i) {
     const bool last = i + 1 == record.routes.size();
-    draw(record.routes[i], last ? 1 : 3, last ? 2.0 : 1.0);
+    draw(i, last ? 1 : 3, last ? 2.0 : 1.0);
   }
 }
 
@@ -486,8 +485,9 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
     if (trajectory.has_reference() && (i == 0 || runs.size() > 1)) {
       Line(Component(trajectory.reference, 0), Component(trajectory.reference, 1), kInk, 2, 1.5);
     }
-    ForEachRoute(*runs[i].record, [](const PlanStep& route, int style, double width) {
-      Line(Component(route.points, 0), Component(route.points, 1), kRoute, style, width);
+    const std::vector<PlanStep>& routes = runs[i].record->routes;
+    ForEachRoute(*runs[i].record, [&routes](size_t r, int style, double width) {
+      Line(Component(routes[r].points, 0), Component(routes[r].points, 1), kRoute, style, width);
     });
     const std::vector<Vec3> path = Positions(trajectory);
     Line(Component(path, 0), Component(path, 1), color);
@@ -605,8 +605,8 @@ void DrawPath3d(const RunRecord& record, const World& world, const std::string& 
   for (const auto& [id, track] : record.obstacle_tracks)
     Line3(track.positions, kGrey, 3, 1.0, -1.0);
   if (trajectory.has_reference()) Line3(trajectory.reference, kInk, 2, 1.5, -1.0);
-  ForEachRoute(record, [](const PlanStep& route, int style, double width) {
-    Line3(route.points, kRoute, style, width, -1.0);
+  ForEachRoute(record, [&record](size_t r, int style, double width) {
+    Line3(record.routes[r].points, kRoute, style, width, -1.0);
   });
   // The path's shadow on the floor of the box and drop lines down to it make its depth read.
   std::vector<Vec3> shadow;
@@ -667,8 +667,10 @@ void DrawDepthProfile(const RunRecord& record, const World& world, const std::st
   sr.Add(s);
   zr.Add(Component(path, 2));
   for (const Vec3& p : trajectory.reference) zr.Add(p.z());
+  std::vector<std::vector<double>> route_s;  // each route's points as distances along the path
   for (const PlanStep& route : record.routes) {
-    sr.Add(RouteDistances(route, trajectory, s));
+    route_s.push_back(RouteDistances(route, trajectory, s));
+    sr.Add(route_s.back());
     zr.Add(Component(route.points, 2));
   }
   for (size_t i = 0; i < world.spec.obstacles.size(); ++i) {
@@ -720,8 +722,8 @@ void DrawDepthProfile(const RunRecord& record, const World& world, const std::st
   if (trajectory.has_reference()) {
     Line(s, Component(trajectory.reference, 2), kInk, 2, 1.5);
   }
-  ForEachRoute(record, [&](const PlanStep& route, int style, double width) {
-    Line(RouteDistances(route, trajectory, s), Component(route.points, 2), kRoute, style, width);
+  ForEachRoute(record, [&](size_t r, int style, double width) {
+    Line(route_s[r], Component(record.routes[r].points, 2), kRoute, style, width);
   });
   Line(s, Component(path, 2), kBlue, 1, 2.5);
   if (const int row = MinClearanceRow(trajectory); row >= 0) {
