@@ -22,8 +22,9 @@ using Json = nlohmann::ordered_json;
 constexpr const char* kSweepJson = "sweep.json";
 constexpr const char* kManifestCsv = "manifest.csv";
 
-// MetricsMarkDone on metrics.json already parsed.
-bool MarkDone(const Json& j, std::string* failure_reason) {
+}  // namespace
+
+bool MetricsMarkDone(const Json& j, std::string* failure_reason) {
   if (!j.is_object() || !j.contains("stop_reason")) return false;
   if (j["stop_reason"] == "interrupted") return false;  // stopped by Ctrl-C: to be redone
   failure_reason->clear();
@@ -44,8 +45,6 @@ bool MarkDone(const Json& j, std::string* failure_reason) {
   }
   return true;
 }
-
-}  // namespace
 
 const char* RunStateName(RunState state) {
   switch (state) {
@@ -120,15 +119,11 @@ SweepDir OpenSweepDir(const fs::path& root) {
   return dir;
 }
 
-bool MetricsMarkDone(const std::string& metrics_json, std::string* failure_reason) {
-  return MarkDone(Json::parse(metrics_json, nullptr, /*allow_exceptions=*/false), failure_reason);
-}
-
 RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id, Json* metrics) {
   RunStatus status;
   if (const auto text = ReadFileText(dir.RunDir(id) / run_schema::kMetricsFile)) {
     Json j = Json::parse(*text, nullptr, /*allow_exceptions=*/false);
-    if (MarkDone(j, &status.reason)) {
+    if (MetricsMarkDone(j, &status.reason)) {
       status.state = status.reason.empty() ? RunState::kSucceeded : RunState::kFailed;
       if (metrics) *metrics = std::move(j);
       return status;

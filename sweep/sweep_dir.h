@@ -64,8 +64,9 @@ struct RunStatus {
 // is handed back parsed, so its reader (the results) need not read the file again.
 RunStatus ReadRunStatus(const SweepDir& dir, const std::string& id,
                         nlohmann::ordered_json* metrics = nullptr);
-// Whether a metrics.json text marks a finished run, and its failure reason ("" = success).
-bool MetricsMarkDone(const std::string& metrics_json, std::string* failure_reason);
+// Whether a parsed metrics.json marks a finished run, and its failure reason ("" = success).
+// Anything but an object with a stop_reason (a truncated file parses to "discarded") is not.
+bool MetricsMarkDone(const nlohmann::ordered_json& metrics, std::string* failure_reason);
 
 // An exclusive flock on a run's lock file, released on destruction or when the process dies.
 class RunLock {
