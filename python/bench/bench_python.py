@@ -6,7 +6,8 @@
      control periods stepped from C++ (auvsim._auvsim._time_cpp_steps), per call.
   2. Open loop, 60 s at 200 Hz physics / 10 Hz control (worlds/remus_straight.yaml): real-time
      factor of a Python step loop against `auvsim run --no-render` (metrics.json's figure).
-  3. VectorEnv of 64 avoid-static-c envs: steps per second with 2 threads against 1.
+  3. VectorEnv of 64 avoid-static-c envs: steps per second with 2 threads against 1, and how
+     the time splits between the C++ batch step and the rest of VectorEnv.step (Python).
   4. The same 60 s open-loop run as a pure-numpy RK4 of Prestero's model (below, what a Python
      user would otherwise write): its wall time against auvsim's Python loop.
 Timings are never asserted anywhere; they are printed.
@@ -94,21 +95,37 @@ def cli_rtf(repeats):
 
 # ------------------------------------------------------------------ 3. VectorEnv
 
+class _TimedStepper:
+    """VectorEnv's batch stepper with the wall time spent inside it (the C++ part of a step)."""
+
+    def __init__(self, inner):
+        self.inner, self.seconds = inner, 0.0
+
+    def step(self, sims, actions):
+        start = time.perf_counter()
+        batch = self.inner.step(sims, actions)
+        self.seconds += time.perf_counter() - start
+        return batch
+
+
 def vector_steps_per_second(n, threads, steps, repeats):
+    """(env steps per wall second, per CPU second, wall seconds of the batch step per run)."""
     vec = auvsim.VectorEnv(n, "avoid-static-c", threads=threads, max_episode_seconds=30.0)
+    vec._stepper = stepper = _TimedStepper(vec._stepper)
     rng = np.random.default_rng(0)
     actions = rng.uniform(vec.action_space.low, vec.action_space.high, size=(steps,) + vec.action_space.shape)
 
     def once():
         vec.reset(seed=0)
+        stepper.seconds = 0.0
         start, cpu = time.perf_counter(), time.process_time()
         for k in range(steps):
             vec.step(actions[k])
         wall, cpu = time.perf_counter() - start, time.process_time() - cpu
-        return n * steps / wall, n * steps / cpu
+        return n * steps / wall, n * steps / cpu, stepper.seconds, wall
 
     runs = [once() for _ in range(repeats)]
-    return statistics.median(r[0] for r in runs), statistics.median(r[1] for r in runs)
+    return tuple(statistics.median(r[i] for r in runs) for i in range(4))
 
 
 # ------------------------------------------------------------------ 4. numpy RK4 of Prestero
@@ -217,12 +234,16 @@ def main():
           f"ratio {rtf_py / rtf_cli:.2f}")
 
     steps = 20 if args.quick else 100
-    one, one_cpu = vector_steps_per_second(64, 1, steps, max(1, repeats // 2))
-    two, two_cpu = vector_steps_per_second(64, 2, steps, max(1, repeats // 2))
+    one, one_cpu, one_batch, one_wall = vector_steps_per_second(64, 1, steps, max(1, repeats // 2))
+    two, two_cpu, two_batch, _ = vector_steps_per_second(64, 2, steps, max(1, repeats // 2))
     print(f"3. VectorEnv(64, 'avoid-static-c'), {steps} steps, median of {max(1, repeats // 2)}:\n"
           f"   1 thread {one:.0f} env steps/s, 2 threads {two:.0f} env steps/s: {two / one:.2f}x\n"
           f"   per CPU second (process time, all threads): 1 thread {one_cpu:.0f}, 2 threads "
           f"{two_cpu:.0f} ({two_cpu / one_cpu:.2f}: what the second thread costs in overhead);\n"
+          f"   the C++ batch step alone: {one_batch:.3f} s on 1 thread, {two_batch:.3f} s on 2 "
+          f"({one_batch / two_batch:.2f}x); the rest of VectorEnv.step (Python: rewards, "
+          f"observations, auto-resets) is {100 * (1 - one_batch / one_wall):.0f} % of a "
+          f"1-thread step;\n"
           f"   the wall-clock gain needs a free second core: other sessions' processes share it "
           f"(the kernel's autogroups split the cores between sessions)")
 
