@@ -1,10 +1,12 @@
 # The paper's claim at scale: nominal MPC vs GP-MPC on the same plant over 40 random model
 # mismatches of static scenario c. Both controllers meet the same 40 plants (random samples
 # are shared by every grid point), so the comparison is paired. Each plant has
-#   - a steady current, each horizontal NED component uniform in [-0.2, 0.2] m/s;
+#   - a steady current, each horizontal NED component uniform in [-0.212, 0.212] m/s (so
+#     0-0.3 m/s from any direction);
 #   - a fouled hull: each quadratic drag coefficient 1-2x Prestero's (drawn independently);
-# while both controllers' nominal model keeps the clean hull in calm water (the GP learns the
-# residual in-run from 120 s of excitation of that plant). 80 runs; report with
+#   - a payload of 0-25 % of the dry mass at the same trim (vehicle.payload_fraction);
+# while both controllers' nominal model keeps the clean, unladen hull in calm water (the GP
+# learns the residual from 120 s of excitation of that plant). 80 runs; report with
 #   auvsim sweep report DIR --by controller.kind
 world: ../worlds/paper/static_c.yaml
 seed: 40
@@ -18,8 +20,9 @@ grid:
 random:
   samples: 40
   draw:
-    environment.current.velocity[0]: {uniform: [-0.2, 0.2]}
-    environment.current.velocity[1]: {uniform: [-0.2, 0.2]}
+    environment.current.velocity[0]: {uniform: [-0.212, 0.212]}
+    environment.current.velocity[1]: {uniform: [-0.212, 0.212]}
+    vehicle.payload_fraction: {uniform: [0, 0.25]}
     vehicle.coefficients.Xuu: {uniform: [-3.24, -1.62]}
     vehicle.coefficients.Yvv: {uniform: [-2620, -1310]}
     vehicle.coefficients.Zww: {uniform: [-262, -131]}

@@ -34,9 +34,9 @@ Remus100Coefficients DensityScaled(const Remus100Coefficients& c, double water_d
   return scaled;
 }
 
-const Remus100Coefficients& NominalCoefficients(const WorldSpec& spec) {
+Remus100Coefficients NominalCoefficients(const WorldSpec& spec) {
   const std::optional<Remus100Coefficients>& nominal = spec.controller.mpc.nominal_coefficients;
-  return nominal ? *nominal : spec.vehicle.coefficients;
+  return nominal ? *nominal : WithPayload(spec.vehicle.coefficients, spec.vehicle.payload_fraction);
 }
 
 }  // namespace auvsim

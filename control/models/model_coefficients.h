@@ -11,7 +11,7 @@ namespace auvsim {
 Remus100Coefficients DensityScaled(const Remus100Coefficients& c, double water_density);
 
 // The coefficients the controller's models use (controller.mpc.nominal_coefficients, else the
-// plant's vehicle.coefficients), before density scaling.
-const Remus100Coefficients& NominalCoefficients(const WorldSpec& spec);
+// plant's: vehicle.coefficients with vehicle.payload_fraction), before density scaling.
+Remus100Coefficients NominalCoefficients(const WorldSpec& spec);
 
 }  // namespace auvsim

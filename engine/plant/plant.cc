@@ -112,7 +112,8 @@ struct Plant::Impl {
 
 Plant::Impl::Impl(const VehicleSpec& vehicle, const EnvironmentSpec& environment,
                   const PhysicsSpec& physics, unsigned seed)
-    : model(vehicle.coefficients, environment.water_density, vehicle.actuation.propeller_torque),
+    : model(WithPayload(vehicle.coefficients, vehicle.payload_fraction), environment.water_density,
+            vehicle.actuation.propeller_torque),
       actuation(vehicle.actuation),
       fully_actuated(vehicle.actuation.kind == "fully_actuated"),
       h(1.0 / physics.rate),

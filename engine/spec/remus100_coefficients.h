@@ -133,4 +133,18 @@ struct Remus100Coefficients {
   }
 };
 
+// The table of the vehicle carrying a payload of `fraction` of its dry mass, ballasted to the
+// same trim and distributed like the vehicle's own mass: weight, buoyancy and the rigid-body
+// inertias scale by 1 + fraction, while the hull's shape, and so added mass, drag, lift and
+// fins, stays.
+inline Remus100Coefficients WithPayload(Remus100Coefficients c, double fraction) {
+  const double scale = 1.0 + fraction;
+  c.W *= scale;
+  c.B *= scale;
+  c.Ixx *= scale;
+  c.Iyy *= scale;
+  c.Izz *= scale;
+  return c;
+}
+
 }  // namespace auvsim

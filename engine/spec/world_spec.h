@@ -128,11 +128,15 @@ struct VehicleSpec {
   ActuationSpec actuation;
   InitialStateSpec initial;
   HullSpec hull;
+  // A neutrally ballasted payload of this fraction of the dry mass (WithPayload): the plant's
+  // weight, buoyancy and inertias are the table's times 1 + payload_fraction.
+  double payload_fraction = 0.0;
 
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("model", &model, check::OneOf{"remus100"});
     a->Visit("coefficients", &coefficients);
+    a->Visit("payload_fraction", &payload_fraction, check::InRange{0.0, 1.0});
     a->Visit("actuation", &actuation);
     a->Visit("initial", &initial);
     a->Visit("hull", &hull);

@@ -146,6 +146,35 @@ TEST(Plant, IdenticalRunsAreBitIdentical) {
   EXPECT_NE(other_seed.Current(), a.Current());
 }
 
+// vehicle.payload_fraction is the table with W, B and the inertias scaled, nothing else: the
+// plant it builds moves exactly as one built from the scaled table, and slower than the
+// unladen vehicle under the same thrust.
+TEST(Plant, PayloadIsTheTableWithMassBuoyancyAndInertiaScaled) {
+  VehicleSpec laden = AggressiveStart();
+  laden.payload_fraction = 0.25;
+  VehicleSpec scaled = AggressiveStart();
+  scaled.coefficients = WithPayload(scaled.coefficients, 0.25);
+  EXPECT_DOUBLE_EQ(scaled.coefficients.W, 1.25 * Remus100Coefficients{}.W);
+  EXPECT_DOUBLE_EQ(scaled.coefficients.Iyy, 1.25 * Remus100Coefficients{}.Iyy);
+  EXPECT_EQ(scaled.coefficients.Xud, Remus100Coefficients{}.Xud);
+  EXPECT_EQ(scaled.coefficients.Xuu, Remus100Coefficients{}.Xuu);
+
+  VehicleSpec unladen;
+  laden.initial = unladen.initial;
+  scaled.initial = unladen.initial;
+  Plant a(laden, EnvironmentSpec{}, PhysicsSpec{}, 1),
+      b(scaled, EnvironmentSpec{}, PhysicsSpec{}, 1),
+      c(unladen, EnvironmentSpec{}, PhysicsSpec{}, 1);
+  for (Plant* plant : {&a, &b, &c}) {
+    plant->SetCommand(Eigen::Vector3d(10.0, 0.0, 0.0));
+    plant->Advance(400);
+  }
+  const Vec12 xa = ToVec12(a.State()), xb = ToVec12(b.State()), xc = ToVec12(c.State());
+  EXPECT_EQ(std::memcmp(xa.data(), xb.data(), sizeof(double) * 12), 0);
+  EXPECT_GT(xa[6], 0.1);
+  EXPECT_LT(xa[6], xc[6] - 0.01) << "the laden vehicle accelerates less from rest";
+}
+
 TEST(Plant, ActuatorsAreClampedAndRateLimited) {
   VehicleSpec vehicle;
   vehicle.actuation.rudder = {-0.2374, 0.2374, 0.1};  // 0.1 rad/s
