@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace auvsim {
@@ -32,7 +33,9 @@ struct StageWork {
   // Intermediates of Factorize (W C, Q + C' W C, B' P_{k+1}, Huu before factorizing) and of
   // Direction (the complementarity target, its condensed gradient term, the next stage's
   // value-function gradient at the defect).
-  Eigen::MatrixXd wc, qt_hessian, bp, huu;
+  // The stages are small (tens of rows): the products below are lazy (coefficient-based), which
+  // skips the blocking and packing of Eigen's large-matrix kernel and its temporaries.
+  Eigen::MatrixXd wc, wd, qt_hessian, bp, pa, huu;
   Eigen::VectorXd rc, v, g;
 };
 
@@ -65,47 +68,113 @@ class Iteration {
       StageWork& z = work_[k];
       const Eigen::VectorXd& x = w_.x[k];
       const Eigen::VectorXd& u = w_.u[k];
-      z.rd_x = s.Q * x + s.S.transpose() * u + s.q - s.C.transpose() * w_.lambda[k];
-      z.rd_u = s.R * u + s.S * x + s.r - s.D.transpose() * w_.lambda[k];
-      if (k < n_) z.defect = s.A * x + s.B * u + s.b - w_.x[k + 1];
-      z.ri = s.C * x + s.D * u - z.t - s.d;
-      complementarity += z.t.dot(w_.lambda[k]);
+      const Eigen::VectorXd& lambda = w_.lambda[k];
+      z.rd_x = s.q;
+      z.rd_x.noalias() += s.Q * x;
+      z.rd_x.noalias() += s.S.transpose() * u;
+      z.rd_x.noalias() -= s.C.transpose() * lambda;
+      z.rd_u = s.r;
+      z.rd_u.noalias() += s.R * u;
+      z.rd_u.noalias() += s.S * x;
+      z.rd_u.noalias() -= s.D.transpose() * lambda;
+      if (k < n_) {
+        z.defect = s.b - w_.x[k + 1];
+        z.defect.noalias() += s.A * x;
+        z.defect.noalias() += s.B * u;
+      }
+      z.ri = -z.t - s.d;
+      z.ri.noalias() += s.C * x;
+      z.ri.noalias() += s.D * u;
+      complementarity += z.t.dot(lambda);
     }
     return rows_ > 0 ? complementarity / rows_ : 0.0;
   }
 
-  // Factorizes the Riccati recursion of the Newton system at the current slacks/multipliers.
+  // The termination measures of ComputeKktResiduals, from the residuals Residuals() just
+  // computed (the same quantities, without evaluating the stage products a second time).
+  // x_0 equals qp.x0 at every iterate (the directions never move it).
+  KktResiduals Kkt() const {
+    KktResiduals out;
+    for (int k = 0; k <= n_; ++k) {
+      const OcpQpStage& s = qp_.stages[k];
+      const StageWork& z = work_[k];
+      if (k > 0) {
+        double worst = 0.0;
+        for (int i = 0; i < z.rd_x.size(); ++i) {
+          double gx = z.rd_x[i] - w_.pi[k][i];
+          if (k < n_) gx += s.A.col(i).dot(w_.pi[k + 1]);
+          worst = std::max(worst, std::abs(gx));
+        }
+        out.stationarity = std::max(out.stationarity, worst);
+      }
+      if (k < n_) {
+        for (int i = 0; i < z.rd_u.size(); ++i) {
+          const double gu = z.rd_u[i] + s.B.col(i).dot(w_.pi[k + 1]);
+          out.stationarity = std::max(out.stationarity, std::abs(gu));
+        }
+        out.dynamics = std::max(out.dynamics, z.defect.lpNorm<Eigen::Infinity>());
+      }
+      for (int i = 0; i < z.ri.size(); ++i) {
+        const double g = z.ri[i] + z.t[i];  // C x + D u - d
+        out.inequality = std::max(out.inequality, -g);
+        out.dual = std::max(out.dual, -w_.lambda[k][i]);
+        out.complementarity = std::max(out.complementarity, std::abs(w_.lambda[k][i] * g));
+      }
+    }
+    return out;
+  }
+
+  // Factorizes the Riccati recursion of the Newton system at the current slacks/multipliers
+  // (`with_barrier`), or of the cost alone (the inequality weights zero).
   // Returns the first stage whose reduced Hessian is not positive definite, or -1.
-  int Factorize() {
+  int Factorize(bool with_barrier) {
     for (int k = n_; k >= 0; --k) {
       const OcpQpStage& s = qp_.stages[k];
       StageWork& z = work_[k];
-      z.weight = w_.lambda[k].cwiseQuotient(z.t);
+      if (with_barrier) {
+        z.weight = w_.lambda[k].cwiseQuotient(z.t);
+      } else {
+        z.weight.setZero(s.rows());
+      }
       z.wc.noalias() = z.weight.asDiagonal() * s.C;
-      z.qt_hessian.noalias() = s.Q + s.C.transpose() * z.wc;
+      z.qt_hessian = s.Q;
+      z.qt_hessian.noalias() += s.C.transpose().lazyProduct(z.wc);
       if (k == n_) {
         z.P = z.qt_hessian;
         continue;
       }
       const Eigen::MatrixXd& pn = work_[k + 1].P;
-      z.bp.noalias() = s.B.transpose() * pn;
-      z.Hux = s.S + s.D.transpose() * z.wc + z.bp * s.A;
-      z.huu.noalias() = s.R + s.D.transpose() * z.weight.asDiagonal() * s.D + z.bp * s.B;
+      z.bp.noalias() = s.B.transpose().lazyProduct(pn);
+      z.Hux = s.S;
+      z.Hux.noalias() += s.D.transpose().lazyProduct(z.wc);
+      z.Hux.noalias() += z.bp.lazyProduct(s.A);
+      z.wd.noalias() = z.weight.asDiagonal() * s.D;
+      z.huu = s.R;
+      z.huu.noalias() += s.D.transpose().lazyProduct(z.wd);
+      z.huu.noalias() += z.bp.lazyProduct(s.B);
       z.Huu.compute(z.huu);
       // Near convergence the barrier weights span many orders of magnitude and the recursion's
       // Schur complements lose their last digits: a reduced Hessian that should be positive
       // definite can come out marginally not. A growing diagonal shift (relative to its size)
       // recovers the direction; a genuinely indefinite one stays indefinite and is reported.
       const double size = 1.0 + z.huu.cwiseAbs().maxCoeff();
+      // (The shifts accumulate in huu, which is not needed afterwards: within 1 % of the last.)
       for (double shift = 1e-12; z.Huu.info() != Eigen::Success && shift <= 1e-8; shift *= 100) {
-        z.Huu.compute(z.huu +
-                      Eigen::MatrixXd::Identity(z.huu.rows(), z.huu.cols()) * (shift * size));
+        z.huu.diagonal().array() += shift * size;
+        z.Huu.compute(z.huu);
       }
       if (z.Huu.info() != Eigen::Success) return k;
-      z.K = -z.Huu.solve(z.Hux);
+      z.K = z.Hux;
+      z.Huu.solveInPlace(z.K);
+      z.K = -z.K;
       if (k == 0) continue;  // x_0 is fixed: its value function is never needed
-      z.P = z.qt_hessian + s.A.transpose() * pn * s.A + z.Hux.transpose() * z.K;
-      z.P = 0.5 * (z.P + z.P.transpose()).eval();
+      z.pa.noalias() = pn.lazyProduct(s.A);
+      z.P = z.qt_hessian;
+      z.P.noalias() += s.A.transpose().lazyProduct(z.pa);
+      z.P.noalias() += z.Hux.transpose().lazyProduct(z.K);
+      for (int i = 0; i < z.P.rows(); ++i) {
+        for (int j = 0; j < i; ++j) z.P(i, j) = z.P(j, i) = 0.5 * (z.P(i, j) + z.P(j, i));
+      }
     }
     return -1;
   }
@@ -120,30 +189,46 @@ class Iteration {
       z.rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
       if (corrector) z.rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
       z.v = (z.rc + w_.lambda[k].cwiseProduct(z.ri)).cwiseQuotient(z.t);
-      z.qt = z.rd_x + s.C.transpose() * z.v;
-      z.rt = z.rd_u + s.D.transpose() * z.v;
+      z.qt = z.rd_x;
+      z.qt.noalias() += s.C.transpose() * z.v;
+      z.rt = z.rd_u;
+      z.rt.noalias() += s.D.transpose() * z.v;
       if (k == n_) {
         z.p = z.qt;
         continue;
       }
       const StageWork& next = work_[k + 1];
-      z.g.noalias() = next.P * z.defect + next.p;
-      z.kk = -z.Huu.solve(z.rt + s.B.transpose() * z.g);
-      if (k > 0) z.p = z.qt + s.A.transpose() * z.g + z.Hux.transpose() * z.kk;
+      z.g = next.p;
+      z.g.noalias() += next.P * z.defect;
+      z.kk = z.rt;
+      z.kk.noalias() += s.B.transpose() * z.g;
+      z.Huu.solveInPlace(z.kk);
+      z.kk = -z.kk;
+      if (k > 0) {
+        z.p = z.qt;
+        z.p.noalias() += s.A.transpose() * z.g;
+        z.p.noalias() += z.Hux.transpose() * z.kk;
+      }
     }
-    work_[0].dx = Eigen::VectorXd::Zero(qp_.x0.size());
+    work_[0].dx.setZero(qp_.x0.size());
     for (int k = 0; k <= n_; ++k) {
       const OcpQpStage& s = qp_.stages[k];
       StageWork& z = work_[k];
       if (k < n_) {
-        z.du = z.K * z.dx + z.kk;
+        z.du = z.kk;
+        z.du.noalias() += z.K * z.dx;
         StageWork& next = work_[k + 1];
-        next.dx = s.A * z.dx + s.B * z.du + z.defect;
-        next.pi = next.P * next.dx + next.p;
+        next.dx = z.defect;
+        next.dx.noalias() += s.A * z.dx;
+        next.dx.noalias() += s.B * z.du;
+        next.pi = next.p;
+        next.pi.noalias() += next.P * next.dx;
       } else {
         z.du.resize(0);
       }
-      z.dt = s.C * z.dx + s.D * z.du + z.ri;
+      z.dt = z.ri;
+      z.dt.noalias() += s.C * z.dx;
+      z.dt.noalias() += s.D * z.du;
       z.dlambda = -(z.rc + w_.lambda[k].cwiseProduct(z.dt)).cwiseQuotient(z.t);
     }
   }
@@ -194,10 +279,12 @@ class Iteration {
     }
   }
 
-  void InitSlacks() {
+  // Slacks at the start's row values (at least one), multipliers at mu0 / slack.
+  void InitSlacks(double mu0) {
     for (int k = 0; k <= n_; ++k) {
       const OcpQpStage& s = qp_.stages[k];
       work_[k].t = (s.C * w_.x[k] + s.D * w_.u[k] - s.d).cwiseMax(1.0);
+      w_.lambda[k] = mu0 * work_[k].t.cwiseInverse();
     }
   }
 
@@ -224,6 +311,11 @@ double DataScale(const OcpQp& qp) {
                       s.q.lpNorm<Eigen::Infinity>(), s.r.lpNorm<Eigen::Infinity>()});
   }
   return scale;
+}
+
+std::string NotConvexMessage(int stage) {
+  return "the reduced input Hessian of stage " + std::to_string(stage) +
+         " is not positive definite";
 }
 
 OcpQpIterate ColdStart(const OcpQp& qp) {
@@ -273,14 +365,25 @@ QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
   result.solution = ColdStart(qp);
   OcpQpIterate& w = result.solution;
   Iteration it(qp, &w);
-  it.InitSlacks();
+  // Convexity is decided on the cost alone: the barrier weights of the inequality rows add a
+  // positive definite term that can hide a concave cost from the iterations' factorizations.
+  const int concave_stage = it.Factorize(false);
+  if (concave_stage >= 0) {
+    result.status = QpStatus::kNotConvex;
+    result.message = NotConvexMessage(concave_stage);
+    return result;
+  }
+  // The multipliers carry the units of the cost's gradient: starting them at the data's scale
+  // (slack times multiplier = scale on every row) instead of at one halved the iterations of the
+  // MPC's QPs, whose soft-constraint penalty makes active multipliers of that size.
   const double scale = DataScale(qp);
+  it.InitSlacks(scale);
   const double tol = options_.tolerance;
   result.status = QpStatus::kMaxIterations;
   for (int iteration = 0; iteration <= options_.max_iterations; ++iteration) {
     const double mu = it.Residuals();
     if (iteration > 0) {
-      result.residuals = ComputeKktResiduals(qp, w);
+      result.residuals = it.Kkt();
       const KktResiduals& r = result.residuals;
       if (r.stationarity <= tol * scale && r.dynamics <= tol * scale && r.inequality <= tol &&
           mu <= tol) {
@@ -296,11 +399,10 @@ QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
       }
     }
     if (iteration == options_.max_iterations) break;
-    const int failed_stage = it.Factorize();
+    const int failed_stage = it.Factorize(true);
     if (failed_stage >= 0) {
       result.status = QpStatus::kNotConvex;
-      result.message = "the reduced input Hessian of stage " + std::to_string(failed_stage) +
-                       " is not positive definite";
+      result.message = NotConvexMessage(failed_stage);
       break;
     }
     // Predictor (affine scaling), then Mehrotra's centring and second-order correction.

@@ -46,7 +46,9 @@ struct QpResult {
 class RiccatiIpm {
  public:
   explicit RiccatiIpm(RiccatiIpmOptions options = {}) : options_(options) {}
-  // Cold start: inputs zero, states rolled out, slacks and multipliers at one.
+  // Cold start: inputs zero, states rolled out, slacks at the rows' values (at least one) and
+  // multipliers at the data's scale over the slack. A cost that is not convex on the dynamics
+  // (its own Riccati recursion, without the inequality rows) is reported before iterating.
   QpResult Solve(const OcpQp& qp) const;
 
  private:
