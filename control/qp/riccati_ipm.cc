@@ -1,6 +1,7 @@
 #include "control/qp/riccati_ipm.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <cmath>
@@ -30,13 +31,16 @@ struct StageWork {
   Eigen::VectorXd t, lambda, weight;  // inequality slacks, multipliers, lambda / t
   Eigen::VectorXd dx, du, dt, dlambda, pi;
   Eigen::VectorXd dt_aff, dlambda_aff;
-  // Intermediates of Factorize (W C, Q + C' W C, B' P_{k+1}, Huu before factorizing) and of
-  // Direction (the complementarity target, its condensed gradient term, the next stage's
+  // Intermediates of Factorize (Q + C' W C, B' P_{k+1}, P_{k+1} A, Huu before factorizing) and
+  // of Direction (the complementarity target, its condensed gradient term, the next stage's
   // value-function gradient at the defect).
-  // The stages are small (tens of rows): the products below are lazy (coefficient-based), which
-  // skips the blocking and packing of Eigen's large-matrix kernel and its temporaries.
-  Eigen::MatrixXd wc, wd, qt_hessian, bp, pa, huu;
+  Eigen::MatrixXd qt_hessian, bp, pa, huu;
   Eigen::VectorXd rc, v, g;
+  // The stage's inequality rows and dynamics, sparse (copied once per solve): most rows are
+  // bounds with one entry, and the MPC's dynamics carry identity and zero blocks (the previous
+  // input in the state); their products were most of an iteration's work when done dense.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> C, D;
+  Eigen::SparseMatrix<double> A, B;
 };
 
 double StepToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
@@ -54,6 +58,12 @@ class Iteration {
     for (int k = 0; k <= n_; ++k) {
       const int rows = qp_.stages[k].rows();
       rows_ += rows;
+      work_[k].C = qp_.stages[k].C.sparseView();
+      work_[k].D = qp_.stages[k].D.sparseView();
+      if (k < n_) {
+        work_[k].A = qp_.stages[k].A.sparseView();
+        work_[k].B = qp_.stages[k].B.sparseView();
+      }
       work_[k].dt_aff = Eigen::VectorXd::Zero(rows);
       work_[k].dlambda_aff = Eigen::VectorXd::Zero(rows);
     }
@@ -72,19 +82,19 @@ class Iteration {
       z.rd_x = s.q;
       z.rd_x.noalias() += s.Q * x;
       z.rd_x.noalias() += s.S.transpose() * u;
-      z.rd_x.noalias() -= s.C.transpose() * lambda;
+      z.rd_x.noalias() -= z.C.transpose() * lambda;
       z.rd_u = s.r;
       z.rd_u.noalias() += s.R * u;
       z.rd_u.noalias() += s.S * x;
-      z.rd_u.noalias() -= s.D.transpose() * lambda;
+      z.rd_u.noalias() -= z.D.transpose() * lambda;
       if (k < n_) {
         z.defect = s.b - w_.x[k + 1];
-        z.defect.noalias() += s.A * x;
-        z.defect.noalias() += s.B * u;
+        z.defect.noalias() += z.A * x;
+        z.defect.noalias() += z.B * u;
       }
       z.ri = -z.t - s.d;
-      z.ri.noalias() += s.C * x;
-      z.ri.noalias() += s.D * u;
+      z.ri.noalias() += z.C * x;
+      z.ri.noalias() += z.D * u;
       complementarity += z.t.dot(lambda);
     }
     return rows_ > 0 ? complementarity / rows_ : 0.0;
@@ -96,20 +106,19 @@ class Iteration {
   KktResiduals Kkt() const {
     KktResiduals out;
     for (int k = 0; k <= n_; ++k) {
-      const OcpQpStage& s = qp_.stages[k];
       const StageWork& z = work_[k];
       if (k > 0) {
         double worst = 0.0;
         for (int i = 0; i < z.rd_x.size(); ++i) {
           double gx = z.rd_x[i] - w_.pi[k][i];
-          if (k < n_) gx += s.A.col(i).dot(w_.pi[k + 1]);
+          if (k < n_) gx += z.A.col(i).dot(w_.pi[k + 1]);
           worst = std::max(worst, std::abs(gx));
         }
         out.stationarity = std::max(out.stationarity, worst);
       }
       if (k < n_) {
         for (int i = 0; i < z.rd_u.size(); ++i) {
-          const double gu = z.rd_u[i] + s.B.col(i).dot(w_.pi[k + 1]);
+          const double gu = z.rd_u[i] + z.B.col(i).dot(w_.pi[k + 1]);
           out.stationarity = std::max(out.stationarity, std::abs(gu));
         }
         out.dynamics = std::max(out.dynamics, z.defect.lpNorm<Eigen::Infinity>());
@@ -124,6 +133,24 @@ class Iteration {
     return out;
   }
 
+  // Adds the inequality rows' barrier terms C' W C to qt_hessian and, with `inputs`, D' W C to
+  // Hux and D' W D to huu: a row's outer products over its nonzeros only.
+  static void AddWeightedRows(StageWork& z, bool inputs) {
+    using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
+    for (int i = 0; i < z.weight.size(); ++i) {
+      const double w = z.weight[i];
+      if (w == 0.0) continue;
+      for (Row a(z.C, i); a; ++a) {
+        for (Row b(z.C, i); b; ++b) z.qt_hessian(a.col(), b.col()) += w * a.value() * b.value();
+      }
+      if (!inputs) continue;
+      for (Row a(z.D, i); a; ++a) {
+        for (Row b(z.C, i); b; ++b) z.Hux(a.col(), b.col()) += w * a.value() * b.value();
+        for (Row b(z.D, i); b; ++b) z.huu(a.col(), b.col()) += w * a.value() * b.value();
+      }
+    }
+  }
+
   // Factorizes the Riccati recursion of the Newton system at the current slacks/multipliers
   // (`with_barrier`), or of the cost alone (the inequality weights zero).
   // Returns the first stage whose reduced Hessian is not positive definite, or -1.
@@ -136,22 +163,20 @@ class Iteration {
       } else {
         z.weight.setZero(s.rows());
       }
-      z.wc.noalias() = z.weight.asDiagonal() * s.C;
       z.qt_hessian = s.Q;
-      z.qt_hessian.noalias() += s.C.transpose().lazyProduct(z.wc);
+      if (k < n_) {
+        z.Hux = s.S;
+        z.huu = s.R;
+      }
+      AddWeightedRows(z, k < n_);
       if (k == n_) {
         z.P = z.qt_hessian;
         continue;
       }
       const Eigen::MatrixXd& pn = work_[k + 1].P;
-      z.bp.noalias() = s.B.transpose().lazyProduct(pn);
-      z.Hux = s.S;
-      z.Hux.noalias() += s.D.transpose().lazyProduct(z.wc);
-      z.Hux.noalias() += z.bp.lazyProduct(s.A);
-      z.wd.noalias() = z.weight.asDiagonal() * s.D;
-      z.huu = s.R;
-      z.huu.noalias() += s.D.transpose().lazyProduct(z.wd);
-      z.huu.noalias() += z.bp.lazyProduct(s.B);
+      z.bp.noalias() = z.B.transpose() * pn;
+      z.Hux.noalias() += z.bp * z.A;
+      z.huu.noalias() += z.bp * z.B;
       z.Huu.compute(z.huu);
       // Near convergence the barrier weights span many orders of magnitude and the recursion's
       // Schur complements lose their last digits: a reduced Hessian that should be positive
@@ -168,10 +193,10 @@ class Iteration {
       z.Huu.solveInPlace(z.K);
       z.K = -z.K;
       if (k == 0) continue;  // x_0 is fixed: its value function is never needed
-      z.pa.noalias() = pn.lazyProduct(s.A);
+      z.pa.noalias() = pn * z.A;
       z.P = z.qt_hessian;
-      z.P.noalias() += s.A.transpose().lazyProduct(z.pa);
-      z.P.noalias() += z.Hux.transpose().lazyProduct(z.K);
+      z.P.noalias() += z.A.transpose() * z.pa;
+      z.P.noalias() += z.Hux.transpose() * z.K;
       for (int i = 0; i < z.P.rows(); ++i) {
         for (int j = 0; j < i; ++j) z.P(i, j) = z.P(j, i) = 0.5 * (z.P(i, j) + z.P(j, i));
       }
@@ -184,15 +209,14 @@ class Iteration {
   // forward one). Fills dx, du, dt, dlambda, pi.
   void Direction(double sigma_mu, bool corrector) {
     for (int k = n_; k >= 0; --k) {
-      const OcpQpStage& s = qp_.stages[k];
       StageWork& z = work_[k];
       z.rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
       if (corrector) z.rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
       z.v = (z.rc + w_.lambda[k].cwiseProduct(z.ri)).cwiseQuotient(z.t);
       z.qt = z.rd_x;
-      z.qt.noalias() += s.C.transpose() * z.v;
+      z.qt.noalias() += z.C.transpose() * z.v;
       z.rt = z.rd_u;
-      z.rt.noalias() += s.D.transpose() * z.v;
+      z.rt.noalias() += z.D.transpose() * z.v;
       if (k == n_) {
         z.p = z.qt;
         continue;
@@ -201,34 +225,33 @@ class Iteration {
       z.g = next.p;
       z.g.noalias() += next.P * z.defect;
       z.kk = z.rt;
-      z.kk.noalias() += s.B.transpose() * z.g;
+      z.kk.noalias() += z.B.transpose() * z.g;
       z.Huu.solveInPlace(z.kk);
       z.kk = -z.kk;
       if (k > 0) {
         z.p = z.qt;
-        z.p.noalias() += s.A.transpose() * z.g;
+        z.p.noalias() += z.A.transpose() * z.g;
         z.p.noalias() += z.Hux.transpose() * z.kk;
       }
     }
     work_[0].dx.setZero(qp_.x0.size());
     for (int k = 0; k <= n_; ++k) {
-      const OcpQpStage& s = qp_.stages[k];
       StageWork& z = work_[k];
       if (k < n_) {
         z.du = z.kk;
         z.du.noalias() += z.K * z.dx;
         StageWork& next = work_[k + 1];
         next.dx = z.defect;
-        next.dx.noalias() += s.A * z.dx;
-        next.dx.noalias() += s.B * z.du;
+        next.dx.noalias() += z.A * z.dx;
+        next.dx.noalias() += z.B * z.du;
         next.pi = next.p;
         next.pi.noalias() += next.P * next.dx;
       } else {
         z.du.resize(0);
       }
       z.dt = z.ri;
-      z.dt.noalias() += s.C * z.dx;
-      z.dt.noalias() += s.D * z.du;
+      z.dt.noalias() += z.C * z.dx;
+      z.dt.noalias() += z.D * z.du;
       z.dlambda = -(z.rc + w_.lambda[k].cwiseProduct(z.dt)).cwiseQuotient(z.t);
     }
   }
