@@ -134,6 +134,36 @@ TEST(RiccatiIpm, MatchesIpoptOnRandomStageStructuredQps) {
   EXPECT_GE(active_total, 12);
 }
 
+// The MPC's soft constraints: slack penalties (slack_penalty 1e5: L1 weight rho, L2 weight
+// 2 rho) five orders above the rest of the cost, so that a softened row's multiplier at the
+// optimum is of that size too. Multipliers started at one took up to 23 iterations on these
+// QPs (about 25 on the MPC's); started at the data's scale, 14 (about 12).
+TEST(RiccatiIpm, LargeSlackPenaltiesSolveToIpoptsSolutionInFewIterations) {
+  int iterations = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    OcpQp qp = RandomQp(seed, 6, 2, 15, 2);
+    for (int k = 0; k < qp.horizon(); ++k) {
+      for (int i = 0; i < 2; ++i) {
+        qp.stages[k].R(2 + i, 2 + i) = 2e5;
+        qp.stages[k].r[2 + i] = 1e5;
+      }
+    }
+    const QpResult ours = RiccatiIpm().Solve(qp);
+    ASSERT_TRUE(ours.ok()) << QpStatusName(ours.status) << ": " << ours.message;
+    const testing::IpoptQpSolution reference = testing::SolveWithIpopt(qp);
+    ASSERT_TRUE(reference.ok) << reference.status;
+    // The stopping test is relative to the data's scale (2e5 here): the primal solution is
+    // good to about 1e-7 against Ipopt's, the objective to 1e-9 (ours the lower).
+    EXPECT_LE(PrimalDistance(ours.solution, reference.primal), 1e-6);
+    EXPECT_NEAR(testing::QpObjective(qp, ours.solution), reference.objective,
+                1e-8 * (1.0 + std::abs(reference.objective)));
+    EXPECT_LE(ComputeKktResiduals(qp, ours.solution).Max(), 1e-9 * 2e5);
+    iterations = std::max(iterations, ours.iterations);
+  }
+  EXPECT_LE(iterations, 20);
+}
+
 TEST(RiccatiIpm, EqualityOnlyQpMatchesTheDenseKktSolveInOneNewtonStep) {
   OcpQp qp = RandomQp(7, 4, 2, 8, 0);
   for (OcpQpStage& s : qp.stages) {
