@@ -20,9 +20,9 @@
 #include <limits>
 #include <sstream>
 #include <utility>
-#include <variant>
 #include <vector>
 
+#include "control/planning/dubins_nearest_neighbors.h"
 #include "engine/spec/scalar_parse.h"
 #include "engine/world/obstacle_motion.h"
 
@@ -184,40 +184,17 @@ ObstacleStates RoutePlanner::StaticObstacles(const World& world) {
   return out;
 }
 
-// The engine's exact clearance (HullClearance::MeasureSeabed / MeasureObstacle, the functions
-// behind Measure) with a tighter broad phase than Measure's bounding spheres, which for the
-// tall cylinders of walls and pillars bound nothing: a cylinder lies inside the infinite
-// vertical cylinder of its larger radius and an ellipsoid inside the sphere of its largest
-// semi-axis, and no hull point is farther than HullReach from the CB. Obstacles are visited by
-// increasing lower bound and the rest skipped once none can beat the best exact value, so the
-// result is exactly Measure's minimum.
 double RoutePlanner::Clearance(const Vec3& position, double heading,
                                const ObstacleStates& obstacles) const {
+  return BoundedClearance(position, heading, obstacles, kInf);
+}
+
+double RoutePlanner::BoundedClearance(const Vec3& position, double heading,
+                                      const ObstacleStates& obstacles, double needed) const {
   VehicleState s;
   s.position = position;
   s.euler = Vec3(0.0, 0.0, heading);
-  double best = clearance_.MeasureSeabed(s).clearance;
-  const double reach = clearance_.HullReach();
-  std::vector<std::pair<double, const ObstacleState*>> candidates;
-  candidates.reserve(obstacles.size());
-  for (const ObstacleState& o : obstacles) {
-    const ObstacleSpec& spec = world_.spec.obstacles[static_cast<size_t>(o.id)];
-    double lower = -kInf;  // meshes: always measured
-    if (const auto* c = std::get_if<CylinderSpec>(&spec)) {
-      lower = std::hypot(position.x() - o.position.x(), position.y() - o.position.y()) -
-              c->radii.maxCoeff() - reach;
-    } else if (const auto* e = std::get_if<EllipsoidSpec>(&spec)) {
-      lower = (position - o.position).norm() - e->radii.maxCoeff() - reach;
-    }
-    if (lower < best) candidates.emplace_back(lower, &o);
-  }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [lower, o] : candidates) {
-    if (lower >= best) break;
-    best = std::min(best, clearance_.MeasureObstacle(s, *o).clearance);
-  }
-  return best;
+  return clearance_.BoundedClearance(s, obstacles, needed);
 }
 
 double RoutePlanner::DisplacementRate(double slope) const {
@@ -289,8 +266,10 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   space->lock();
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  auto pose_clearance = [this, &obstacles](const Pose& p) {
-    return Clearance(Vec3(p.x, p.y, p.z), p.yaw, obstacles);
+  // Exact below margin + kStepFloor, a lower bound above: the same validity decisions as the
+  // exact clearance, and a conservative step no longer than the exact one.
+  auto pose_clearance = [this, &obstacles, margin](const Pose& p) {
+    return BoundedClearance(Vec3(p.x, p.y, p.z), p.yaw, obstacles, margin + kStepFloor);
   };
   si->setStateValidityChecker([pose_clearance, margin](const ob::State* s) {
     return pose_clearance(Decode(s)) >= margin + kStepFloor;
@@ -311,7 +290,9 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   if (spec_.kind == "prm_star") {
     planner = std::make_shared<og::LazyPRMstar>(si);
   } else {
-    planner = std::make_shared<og::RRTstar>(si);
+    auto rrt = std::make_shared<og::RRTstar>(si);
+    rrt->setNearestNeighbors<DubinsNearestNeighbors>();  // exact, where GNAT is approximate
+    planner = rrt;
   }
   planner->setProblemDefinition(pdef);
   planner->setup();

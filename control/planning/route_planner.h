@@ -10,13 +10,14 @@
 //
 // Validity: a level pose (roll = pitch = 0, the Dubins heading as yaw) is valid when the
 // engine's exact hull clearance (engine/collision/hull_clearance.h, the query the collision
-// monitor uses) is >= clearance_margin + kStepFloor. Motions are checked by conservative
-// advancement: from a checked pose with clearance c the next pose checked is (c - margin) / L
-// further along, where L bounds how far any hull point moves per unit of horizontal arc length
-// (sqrt(1 + slope^2) for the CB plus HullReach / radius for the yaw rotation) and the clearance
-// is 1-Lipschitz in the hull's displacement. Every pose between two checks therefore keeps
-// clearance >= margin, so no obstacle, however thin, is skipped; steps never fall below
-// kStepFloor of hull displacement because a checked pose needs margin + kStepFloor.
+// monitor uses) is >= clearance_margin + kStepFloor; it is asked as BoundedClearance, exact
+// below that threshold and a lower bound above it, so the decision is the exact one. Motions are
+// checked by conservative advancement: from a checked pose with clearance (or lower bound) c the
+// next pose checked is (c - margin) / L further along, where L bounds how far any hull point moves
+// per unit of horizontal arc length (sqrt(1 + slope^2) for the CB plus HullReach / radius for the
+// yaw rotation) and the clearance is 1-Lipschitz in the hull's displacement. Every pose between two
+// checks therefore keeps clearance >= margin, so no obstacle, however thin, is skipped; steps never
+// fall below kStepFloor of hull displacement because a checked pose needs margin + kStepFloor.
 //
 // Termination: deterministic. The search stops after `iterations` planner iterations (one
 // termination-condition evaluation per iteration: an RRT* sample or a LazyPRM*
@@ -67,6 +68,9 @@ class RoutePlanner {
 
   // The hull clearance of the level pose (position, heading) the planner checks.
   double Clearance(const Vec3& position, double heading, const ObstacleStates& obstacles) const;
+  // A lower bound on it, exact when below `needed` (HullClearance::BoundedClearance).
+  double BoundedClearance(const Vec3& position, double heading, const ObstacleStates& obstacles,
+                          double needed) const;
 
   // Hull displacement per unit of horizontal arc length for a motion of slope dz/ds.
   double DisplacementRate(double slope) const;

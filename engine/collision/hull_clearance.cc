@@ -34,6 +34,15 @@ struct Segment {
   Vec3 At(double t) const { return a + t * (b - a); }
 };
 
+// Euclidean distance from p to the segment [a, b] (2-D or 3-D).
+template <class V>
+double SegmentPointDistance(const V& a, const V& b, const V& p) {
+  const V d = b - a;
+  const double length2 = d.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
 // Minimum of a convex function of t in [0, 1] (golden-section search plus both end points).
 template <class F>
 std::pair<double, double> MinimizeConvex(const F& f) {
@@ -243,6 +252,13 @@ struct HullClearance::Impl {
     return {*center - axis_half * x_axis, *center + axis_half * x_axis};
   }
 
+  const Obstacle& At(int id) const {
+    if (id < 0 || id >= static_cast<int>(obstacles.size()))
+      throw std::out_of_range("HullClearance: obstacle id " + std::to_string(id) +
+                              " is not in the world");
+    return obstacles[static_cast<size_t>(id)];
+  }
+
   Vec3 BoundCenter(const Obstacle& o, const ObstacleState& state) const {
     if (const auto* m = std::get_if<MeshObstacle>(&o.shape))
       return state.position + m->rotation * m->bound_center_local;
@@ -331,12 +347,21 @@ struct HullClearance::Impl {
   }
 
   ClearanceSample One(const Segment& axis, const ObstacleState& st) const {
-    if (st.id < 0 || st.id >= static_cast<int>(obstacles.size()))
-      throw std::out_of_range("HullClearance: obstacle id " + std::to_string(st.id) +
-                              " is not in the world");
-    const Obstacle& o = obstacles[static_cast<size_t>(st.id)];
+    const Obstacle& o = At(st.id);
     if (const auto* m = std::get_if<MeshObstacle>(&o.shape)) return Mesh(axis, *m, st);
     return Convex(axis, o, st);
+  }
+
+  // Lower bound on One(axis, st).clearance (HullClearance::BoundedClearance).
+  double LowerBound(const Segment& axis, const ObstacleState& st) const {
+    const Obstacle& o = At(st.id);
+    if (const auto* c = std::get_if<CylinderObstacle>(&o.shape)) {
+      const Eigen::Vector2d a = axis.a.head<2>(), b = axis.b.head<2>();
+      return SegmentPointDistance(a, b, Eigen::Vector2d(st.position.head<2>())) -
+             c->radii.maxCoeff() - radius;
+    }
+    // Ellipsoids and meshes: the bounding sphere (an ellipsoid's is its largest semi-axis).
+    return SegmentPointDistance(axis.a, axis.b, BoundCenter(o, st)) - o.bound_radius - radius;
   }
 
   ClearanceSample Seabed(const Segment& axis) const {
@@ -404,10 +429,7 @@ ClearanceSample HullClearance::Measure(const VehicleState& s, const ObstacleStat
   std::vector<std::pair<double, const ObstacleState*>> candidates;
   candidates.reserve(obstacles.size());
   for (const ObstacleState& st : obstacles) {
-    if (st.id < 0 || st.id >= static_cast<int>(impl_->obstacles.size()))
-      throw std::out_of_range("HullClearance: obstacle id " + std::to_string(st.id) +
-                              " is not in the world");
-    const Obstacle& o = impl_->obstacles[static_cast<size_t>(st.id)];
+    const Obstacle& o = impl_->At(st.id);
     const double lower =
         (impl_->BoundCenter(o, st) - center).norm() - o.bound_radius - impl_->hull_half_length;
     if (lower < best.clearance) candidates.emplace_back(lower, &st);
@@ -420,6 +442,28 @@ ClearanceSample HullClearance::Measure(const VehicleState& s, const ObstacleStat
     if (c.clearance < best.clearance) best = c;
   }
   best.time = time;
+  return best;
+}
+
+double HullClearance::BoundedClearance(const VehicleState& s, const ObstacleStates& obstacles,
+                                       double needed) const {
+  Vec3 center;
+  const Segment axis = impl_->HullAxis(s, &center);
+  double best = impl_->Seabed(axis).clearance;
+  std::vector<std::pair<double, const ObstacleState*>> candidates;
+  candidates.reserve(obstacles.size());
+  for (const ObstacleState& st : obstacles) {
+    const double lower = impl_->LowerBound(axis, st);
+    if (lower < best) candidates.emplace_back(lower, &st);
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  // Once a bound reaches min(best, needed), every obstacle left is at least that far: the
+  // result min(best, bound) is a lower bound, and exact when below `needed`.
+  for (const auto& [lower, st] : candidates) {
+    if (lower >= std::min(best, needed)) return std::min(best, lower);
+    best = std::min(best, impl_->One(axis, *st).clearance);
+  }
   return best;
 }
 

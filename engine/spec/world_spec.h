@@ -322,7 +322,7 @@ struct PlannerReplanSpec {
 
 struct PlannerSpec {
   std::string kind = "none";
-  int iterations = 800;           // planner iterations (termination-condition checks)
+  int iterations = 400;           // planner iterations (termination-condition checks)
   double time_budget = 10.0;      // s, wall-clock safety cap on one search
   double clearance_margin = 0.5;  // m, hull clearance every route pose keeps
   unsigned seed = 1;              // ompl::RNG seed

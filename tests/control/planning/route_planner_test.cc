@@ -73,12 +73,19 @@ TEST(RoutePlanner, SmoothedRouteKeepsTheMarginEverywhere) {
     }
   }
   // The wall is in the way: the route is longer than the straight line, ends at the goal and
-  // passes the wall through the gap (y in 6.6 .. 12.4 at x = 20).
+  // crosses x = 20 where the wall is open: the gap (y in 6.6 .. 12.4) or past one of its ends
+  // (pillars from y = -10 to 20, 0.6 m radius).
   EXPECT_GT(out.route.length(), out.straight_line_m);
   EXPECT_LT((poses.back().position - world.spec.mission.goal->position).norm(), 1e-9);
-  const double at_wall = out.route.PositionAt(out.route.Project(Vec3(20, 9.5, 5), 0, 1e9)).y();
-  EXPECT_GT(at_wall, 6.6);
-  EXPECT_LT(at_wall, 12.4);
+  int crossings = 0;
+  for (size_t i = 0; i + 1 < poses.size(); ++i) {
+    const Vec3 &a = poses[i].position, &b = poses[i + 1].position;
+    if ((a.x() < 20.0) == (b.x() < 20.0)) continue;
+    ++crossings;
+    const double y = a.y() + (20.0 - a.x()) / (b.x() - a.x()) * (b.y() - a.y());
+    EXPECT_TRUE((y > 6.6 && y < 12.4) || y < -10.6 || y > 20.6) << "crosses the wall at y = " << y;
+  }
+  EXPECT_GE(crossings, 1);
 }
 
 TEST(RoutePlanner, SameSeedSameRouteOtherSeedOtherRoute) {
