@@ -37,6 +37,12 @@ double Median(std::vector<double> values) {
   return *middle;
 }
 
+// A step that ran both the GP-MPC and the nominal MPC cost both solves.
+SolveEffort Sum(const std::optional<SolveEffort>& a, const std::optional<SolveEffort>& b) {
+  const SolveEffort x = a.value_or(SolveEffort{}), y = b.value_or(SolveEffort{});
+  return {x.wall_ms + y.wall_ms, x.iterations + y.iterations};
+}
+
 // Median wall time of one posterior-mean evaluation with Jacobian and Hessians (what one NLP
 // stage costs on Jet2), over the model's training inputs.
 double MedianPredictMicroseconds(const GpModel& gp) {
@@ -98,6 +104,7 @@ class GpMpcController final : public Controller {
     if (hold_ > 0) {
       --hold_;
       result = SteerNominal(request);
+      result.nominal_fallback = true;
       ++nominal_steps_;
     } else {
       result = mpc_->Compute(request);
@@ -106,6 +113,9 @@ class GpMpcController final : public Controller {
         // The learned model can make the problem infeasible (e.g. a residual pushing a state
         // past a bound no input can counter); the nominal MPC's solution is the safer fallback.
         ControlResult nominal = SteerNominal(request);
+        const SolveEffort both = Sum(result.solve, nominal.solve);
+        result.solve = both;
+        nominal.solve = both;
         if (!nominal.solve_failed) {
           ++nominal_fallbacks_;
           ++nominal_steps_;
@@ -114,6 +124,7 @@ class GpMpcController final : public Controller {
                          ": gp_mpc: GP-MPC solve failed, applying the nominal MPC's solution" +
                          (hold_ > 0 ? " (and for the next " + std::to_string(hold_) + " steps)"
                                     : std::string()));
+          nominal.nominal_fallback = true;
           result = std::move(nominal);
         }
       }

@@ -151,12 +151,14 @@ ControlResult MpcController::Compute(const ControlRequest& request) {
                    ": mpc: measured state is not finite, solve skipped");
     stats_.AddFailure();
     result.solve_failed = true;
+    result.solve = SolveEffort{};
   } else {
     const SolveOutcome out = solver_->Solve(par, steps_since_solution_);
     const bool ok = (out.ok || out.inexact) && solver_->nlp().SolutionInput(0).allFinite();
     stats_.Add(out.wall_ms, out.iterations, ok);
     AddProfile(out);
     result.solve_failed = !ok;
+    result.solve = SolveEffort{out.wall_ms, out.iterations};
     if (ok && out.inexact) {
       ++inexact_;
       log_.push_back("t=" + std::to_string(request.t) + ": mpc solve stopped (" + out.status +

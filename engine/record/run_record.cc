@@ -45,6 +45,15 @@ int IntegerAt(const CsvTable& table, const std::string& column, int row) {
   return static_cast<int>(value);
 }
 
+bool FlagAt(const CsvTable& table, const std::string& column, int row) {
+  const double value = table.Numbers(column)[row];
+  if (value != 0.0 && value != 1.0) {
+    throw CsvError(table.name() + ":" + std::to_string(table.LineOf(row)) + ": column '" + column +
+                   "' must be 0 or 1, got " + std::to_string(value));
+  }
+  return value == 1.0;
+}
+
 Vec3 Row3(const CsvTable& table, const char* x, const char* y, const char* z, int row) {
   return Vec3(table.Numbers(x)[row], table.Numbers(y)[row], table.Numbers(z)[row]);
 }
@@ -217,6 +226,24 @@ std::vector<ConstraintStep> ReadConstraints(const std::filesystem::path& file) {
   return steps;
 }
 
+std::vector<SolveStep> ReadSolves(const std::filesystem::path& file) {
+  const CsvTable table = CsvTable::Read(file);
+  const std::vector<double>& t = table.Numbers("t");
+  CheckNonDecreasing(table, t);
+  const std::vector<double>& solve_ms = table.Numbers("solve_ms");
+  std::vector<SolveStep> steps;
+  for (int row = 0; row < table.rows(); ++row) {
+    if (!(solve_ms[row] >= 0.0) || !std::isfinite(solve_ms[row])) {
+      throw CsvError(table.name() + ":" + std::to_string(table.LineOf(row)) +
+                     ": column 'solve_ms' must be a finite non-negative number, got " +
+                     std::to_string(solve_ms[row]));
+    }
+    steps.push_back({t[row], solve_ms[row], IntegerAt(table, "iterations", row),
+                     FlagAt(table, "failed", row), FlagAt(table, "nominal_fallback", row)});
+  }
+  return steps;
+}
+
 std::map<int, ObstacleTrack> ReadObstacleTracks(const std::filesystem::path& file) {
   const CsvTable table = CsvTable::Read(file);
   const std::vector<double>& t = table.Numbers("t");
@@ -243,6 +270,9 @@ RunRecord ReadRunRecord(const std::filesystem::path& run_directory) {
   }
   if (const auto c = run_directory / run_schema::kConstraintsFile; std::filesystem::exists(c)) {
     record.constraints = ReadConstraints(c);
+  }
+  if (const auto s = run_directory / run_schema::kSolvesFile; std::filesystem::exists(s)) {
+    record.solves = ReadSolves(s);
   }
   if (const auto o = run_directory / run_schema::kObstaclesFile; std::filesystem::exists(o)) {
     record.obstacle_tracks = ReadObstacleTracks(o);

@@ -51,6 +51,15 @@ struct ConstraintStep {
   std::vector<ConstraintShell> shells;
 };
 
+// One control step's solve figures (solves.csv).
+struct SolveStep {
+  double t = 0.0;
+  double solve_ms = 0.0;
+  int iterations = 0;
+  bool failed = false;            // no solution: the command was a fallback
+  bool nominal_fallback = false;  // GP-MPC applied the nominal MPC's solution
+};
+
 struct ObstacleTrack {
   std::vector<double> t;
   std::vector<Vec3> positions;
@@ -63,6 +72,7 @@ struct RunRecord {
   std::vector<PlanStep> plan;                    // empty when plan.csv is absent
   std::vector<ConstraintStep> constraints;       // empty when constraints.csv is absent
   std::map<int, ObstacleTrack> obstacle_tracks;  // by obstacle index; only moving obstacles
+  std::vector<SolveStep> solves;                 // empty when solves.csv is absent
   // route.csv: each planned route (points in route order) at the time it was planned; empty
   // when the run had no planner.
   std::vector<PlanStep> routes;
@@ -76,14 +86,15 @@ struct RunRecord {
   Vec3 ObstaclePositionAt(int id, double time, const Vec3& fallback) const;
 };
 
-// Reads trajectory.csv (required) and the optional plan/constraints/obstacles/route files. Throws
-// CsvError with file:line for malformed files.
+// Reads trajectory.csv (required) and the optional plan/constraints/solves/obstacles/route files.
+// Throws CsvError with file:line for malformed files.
 RunRecord ReadRunRecord(const std::filesystem::path& run_directory);
 
 // Parsers of the individual files (exposed for tests).
 TrajectoryRecord ReadTrajectory(const std::filesystem::path& file);
 std::vector<PlanStep> ReadPlan(const std::filesystem::path& file);
 std::vector<ConstraintStep> ReadConstraints(const std::filesystem::path& file);
+std::vector<SolveStep> ReadSolves(const std::filesystem::path& file);
 std::map<int, ObstacleTrack> ReadObstacleTracks(const std::filesystem::path& file);
 std::vector<PlanStep> ReadRoutes(const std::filesystem::path& file);
 

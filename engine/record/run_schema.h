@@ -16,6 +16,13 @@
 //  constraints.csv  t,obstacle,shape,cx,cy,cz,ax,ay,az: obstacle constraints active at each
 //                   control step, inflated as imposed; shape is "ellipsoid" or "cylinder"
 //                   (az = half height).
+//  solves.csv       t,solve_ms,iterations,failed,nominal_fallback: one row per control step at
+//                   which the controller solved (MPC, GP-MPC): wall time (ms) and iterations of
+//                   every solve of the step together (GP-MPC: a failed GP-MPC solve plus the
+//                   nominal MPC's rescue), failed = 1 when no solution came out and the command
+//                   is a fallback (a skipped solve: 0 ms, 0 iterations), nominal_fallback = 1
+//                   when GP-MPC applied the nominal MPC's solution. Absent when no step solved
+//                   (open loop).
 //  obstacles.csv    t,obstacle,x,y,z: obstacle positions, only when some obstacle moves.
 //  route.csv        t,index,x,y,z,psi: the planner's route (mission.planner), one block of rows
 //                   per (re)plan at the time t it was planned, poses in route order (index 0 =
@@ -33,6 +40,7 @@ namespace auvsim::run_schema {
 inline constexpr std::string_view kTrajectoryFile = "trajectory.csv";
 inline constexpr std::string_view kPlanFile = "plan.csv";
 inline constexpr std::string_view kConstraintsFile = "constraints.csv";
+inline constexpr std::string_view kSolvesFile = "solves.csv";
 inline constexpr std::string_view kObstaclesFile = "obstacles.csv";
 inline constexpr std::string_view kRouteFile = "route.csv";
 inline constexpr std::string_view kMetricsFile = "metrics.json";
@@ -53,6 +61,8 @@ inline constexpr std::array<std::string_view, 3> kReferenceColumns = {"ref_x", "
 inline constexpr std::array<std::string_view, 5> kPlanColumns = {"t", "stage", "x", "y", "z"};
 inline constexpr std::array<std::string_view, 9> kConstraintColumns = {
     "t", "obstacle", "shape", "cx", "cy", "cz", "ax", "ay", "az"};
+inline constexpr std::array<std::string_view, 5> kSolveColumns = {"t", "solve_ms", "iterations",
+                                                                  "failed", "nominal_fallback"};
 inline constexpr std::array<std::string_view, 6> kRouteColumns = {"t", "index", "x",
                                                                   "y", "z",     "psi"};
 inline constexpr std::array<std::string_view, 5> kObstacleColumns = {"t", "obstacle", "x", "y",

@@ -6,6 +6,7 @@
 // so outputs and renders can show the predicted horizon and the active constraints.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,12 @@ struct RouteWaypoint {
   double heading = 0.0;
 };
 
+// What a step's solves cost (solves.csv): every solve the controller ran for this step together.
+struct SolveEffort {
+  double wall_ms = 0.0;
+  int iterations = 0;
+};
+
 struct ControlRequest {
   double t = 0.0;
   VehicleState measured;    // with measurement noise
@@ -44,6 +51,8 @@ struct ControlResult {
   Eigen::VectorXd command;                // one value per actuator input
   Eigen::VectorXd model_input;            // MPC: the prediction model's input behind `command`
   bool solve_failed = false;              // MPC: no solution; `command` is the fallback
+  std::optional<SolveEffort> solve;       // MPC: this step's solves (zero when skipped)
+  bool nominal_fallback = false;          // GP-MPC: `command` is the nominal MPC's solution
   std::vector<Vec3> predicted_positions;  // stage 0..p, empty for open loop
   std::vector<ActiveConstraint> constraints;
   // Non-empty when the controller (re)planned its route this step: the new route (route.csv).

@@ -15,6 +15,7 @@ void WriteRunFolder(const Simulation& simulation, const std::filesystem::path& d
     WriteFileAtomically(dir / kPlanFile, simulation.plan_csv());
     WriteFileAtomically(dir / kConstraintsFile, simulation.constraints_csv());
   }
+  if (simulation.solved()) WriteFileAtomically(dir / kSolvesFile, simulation.solves_csv());
   if (simulation.routed()) WriteFileAtomically(dir / kRouteFile, simulation.route_csv());
   if (simulation.moving_obstacles()) {
     WriteFileAtomically(dir / kObstaclesFile, simulation.obstacles_csv());

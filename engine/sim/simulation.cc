@@ -86,7 +86,9 @@ void Simulation::Reset(SimulationSeeds seeds) {
   plan_csv_ = CsvHeader(run_schema::kPlanColumns);
   constraints_csv_ = CsvHeader(run_schema::kConstraintColumns);
   route_csv_ = CsvHeader(run_schema::kRouteColumns);
+  solves_csv_ = CsvHeader(run_schema::kSolveColumns);
   routed_ = false;
+  solved_ = false;
   planned_ = false;
   if (moving_obstacles()) obstacles_csv_ = CsvHeader(run_schema::kObstacleColumns);
   pending_inputs_row_.reset();
@@ -217,6 +219,13 @@ void Simulation::Advance(const Eigen::VectorXd& command, const ControlResult* re
       const double row[] = {c.center.x(), c.center.y(), c.center.z(),
                             c.radii.x(),  c.radii.y(),  c.radii.z()};
       AppendCsvRow(&constraints_csv_, row, 6);
+    }
+    if (result->solve) {
+      solved_ = true;
+      const double row[] = {t, result->solve->wall_ms,
+                            static_cast<double>(result->solve->iterations),
+                            result->solve_failed ? 1.0 : 0.0, result->nominal_fallback ? 1.0 : 0.0};
+      AppendCsvRow(&solves_csv_, row, 5);
     }
   }
 

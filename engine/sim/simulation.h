@@ -109,6 +109,9 @@ class Simulation {
   const std::string& plan_csv() const { return plan_csv_; }
   const std::string& constraints_csv() const { return constraints_csv_; }
   const std::string& obstacles_csv() const { return obstacles_csv_; }
+  // solves.csv: every step's solve figures; solved() when some step came with them.
+  const std::string& solves_csv() const { return solves_csv_; }
+  bool solved() const { return solved_; }
   // route.csv: every route the controller planned; routed() when there is one.
   const std::string& route_csv() const { return route_csv_; }
   bool routed() const { return routed_; }
@@ -141,8 +144,9 @@ class Simulation {
   ControlResult last_result_;
   double clearance_ = 0.0;
   TrajectoryTable trajectory_;
-  std::string plan_csv_, constraints_csv_, obstacles_csv_, route_csv_;
+  std::string plan_csv_, constraints_csv_, obstacles_csv_, route_csv_, solves_csv_;
   bool routed_ = false;
+  bool solved_ = false;
   std::optional<size_t> pending_inputs_row_;  // row whose inputs the next substep decides
   std::vector<double> row_;                   // Record's buffer, reused row after row
   RunMetrics metrics_;

@@ -1,6 +1,7 @@
 """The built-in MPC driven from Python writes the same trajectory.csv, byte for byte, as
 `auvsim run WORLD --no-render` for the same world and seed."""
 import auvsim
+import numpy as np
 from conftest import STATIC_C, run_cli
 
 OVERRIDES = {"mission.duration": 8}
@@ -35,6 +36,11 @@ def test_python_loop_calling_mpc_compute_matches_the_cli(cli, tmp_path):
     assert (tmp_path / "loop/constraints.csv").read_bytes() == \
         (tmp_path / "cli/constraints.csv").read_bytes()
     assert mpc.metrics()["mpc"]["solves"] == 80
+    # solves.csv: the same steps and iterations as the CLI's (wall times differ run to run).
+    loop_solves = np.loadtxt(tmp_path / "loop/solves.csv", delimiter=",", skiprows=1)
+    cli_solves = np.loadtxt(tmp_path / "cli/solves.csv", delimiter=",", skiprows=1)
+    assert loop_solves.shape == (80, 5)
+    assert np.array_equal(loop_solves[:, [0, 2, 3, 4]], cli_solves[:, [0, 2, 3, 4]])
 
 
 def test_run_with_a_controller_object_matches_too(cli, tmp_path):

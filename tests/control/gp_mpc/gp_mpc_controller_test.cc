@@ -343,6 +343,10 @@ TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeas
   request.applied = Eigen::VectorXd::Zero(6);
   const ControlResult result = controller->Compute(request);
   EXPECT_FALSE(result.solve_failed);
+  EXPECT_TRUE(result.nominal_fallback);
+  // The step's effort (solves.csv) is the failed GP-MPC solve and the nominal one together.
+  ASSERT_TRUE(result.solve.has_value());
+  EXPECT_GE(result.solve->iterations, 2);
   EXPECT_TRUE(result.command.allFinite());
   std::map<std::string, std::map<std::string, double>> metrics;
   controller->ReportMetrics(&metrics);
@@ -356,7 +360,12 @@ TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeas
   // The nominal MPC keeps steering for controller.gp.fallback_steps (10) further steps without
   // another GP-MPC attempt.
   ASSERT_EQ(world.spec.controller.gp.fallback_steps, 10);
-  for (int k = 0; k < 10; ++k) EXPECT_FALSE(controller->Compute(request).solve_failed);
+  for (int k = 0; k < 10; ++k) {
+    const ControlResult held = controller->Compute(request);
+    EXPECT_FALSE(held.solve_failed);
+    EXPECT_TRUE(held.nominal_fallback);
+    EXPECT_TRUE(held.solve.has_value());
+  }
   metrics.clear();
   controller->ReportMetrics(&metrics);
   EXPECT_EQ(metrics["mpc"]["solves"], 1);

@@ -4,13 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <string>
 
 #include <Eigen/Geometry>
 
 #include "control/mpc/mpc_controller.h"
+#include "engine/record/csv_table.h"
 #include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
@@ -26,6 +29,8 @@ struct LoopResult {
   std::map<std::string, double> mpc;
   std::vector<std::string> log;
   bool commands_finite = true;
+  // solves.csv's columns: one row per control step that solved.
+  std::vector<double> solve_ms, iterations, failed;
 };
 
 // Hull surface samples in body axes: capsule of the world's hull.
@@ -80,6 +85,11 @@ LoopResult RunLoop(const std::string& yaml) {
   out.goal_time = metrics.time_to_goal_s.value_or(0.0);
   out.mpc = metrics.controller_metrics.at("mpc");
   out.mean_tracking_error = metrics.tracking_error_mean_m.value_or(0.0);
+  EXPECT_TRUE(simulation.solved());
+  const CsvTable solves = CsvTable::Parse(simulation.solves_csv(), "solves.csv");
+  out.solve_ms = solves.Numbers("solve_ms");
+  out.iterations = solves.Numbers("iterations");
+  out.failed = solves.Numbers("failed");
   std::istringstream log(simulation.log());
   for (std::string line; std::getline(log, line);) {
     if (line.find("mpc") != std::string::npos) out.log.push_back(line);  // the controller's
@@ -126,6 +136,11 @@ TEST(MpcClosedLoopTest, HorizontalAvoidsACylinderWithTheRealHullAndReachesTheGoa
   EXPECT_TRUE(r.commands_finite);
   EXPECT_GT(r.mpc["solves"], 100);
   EXPECT_LE(r.mpc["failures"], 0.05 * r.mpc["solves"]);
+  // solves.csv: a row per solve, its failures the ones counted, every solve took iterations.
+  ASSERT_EQ(r.solve_ms.size(), static_cast<size_t>(r.mpc["solves"]));
+  EXPECT_EQ(std::accumulate(r.failed.begin(), r.failed.end(), 0.0), r.mpc["failures"]);
+  EXPECT_GT(*std::min_element(r.iterations.begin(), r.iterations.end()), 0.0);
+  EXPECT_GT(*std::min_element(r.solve_ms.begin(), r.solve_ms.end()), 0.0);
   for (const auto& line : r.log) std::cout << line << "\n";
   std::cout << "goal at " << r.goal_time << " s, min level " << r.min_level << ", median "
             << r.mpc["solve_ms.median"] << " ms, failures " << r.mpc["failures"] << "\n";
@@ -234,6 +249,9 @@ TEST(MpcClosedLoopTest, FailedSolvesAreCountedLoggedAndNeverCrash) {
   EXPECT_TRUE(r.commands_finite);
   EXPECT_EQ(r.mpc["failures"] + r.mpc["inexact"], r.mpc["solves"]);
   EXPECT_GT(r.mpc["solves"], 0);
+  ASSERT_EQ(r.failed.size(), static_cast<size_t>(r.mpc["solves"]));
+  EXPECT_EQ(std::accumulate(r.failed.begin(), r.failed.end(), 0.0), r.mpc["failures"]);
+  EXPECT_EQ(*std::max_element(r.iterations.begin(), r.iterations.end()), 1.0);
   ASSERT_EQ(r.log.size(), static_cast<size_t>(r.mpc["solves"]));
   for (const std::string& line : r.log)
     EXPECT_NE(line.find("mpc solve"), std::string::npos) << line;

@@ -74,6 +74,31 @@ TEST(RunRecord, ReadsEveryRouteAndFindsTheOneInForce) {
   EXPECT_EQ(record.RouteAt(100.0), &record.routes[1]);
 }
 
+TEST(RunRecord, ReadsSolvesAndRejectsABadFlag) {
+  const auto dir = testing::FreshTestDir();
+  testing::WriteTestRun(dir, 4.0, 10.0);
+  EXPECT_TRUE(ReadRunRecord(dir).solves.empty());  // no solves.csv: nothing solved
+  testing::WriteFile(dir / "solves.csv",
+                     "t,solve_ms,iterations,failed,nominal_fallback\n0,12.5,14,0,0\n"
+                     "0.1,250,3000,1,0\n0.2,30,9,0,1\n");
+  const RunRecord record = ReadRunRecord(dir);
+  ASSERT_EQ(record.solves.size(), 3u);
+  EXPECT_EQ(record.solves[0].solve_ms, 12.5);
+  EXPECT_EQ(record.solves[1].iterations, 3000);
+  EXPECT_TRUE(record.solves[1].failed);
+  EXPECT_FALSE(record.solves[1].nominal_fallback);
+  EXPECT_TRUE(record.solves[2].nominal_fallback);
+  testing::WriteFile(dir / "solves.csv",
+                     "t,solve_ms,iterations,failed,nominal_fallback\n0,12.5,14,2,0\n");
+  EXPECT_THAT([&] { ReadSolves(dir / "solves.csv"); },
+              ::testing::ThrowsMessage<CsvError>(
+                  HasSubstr("solves.csv:2: column 'failed' must be 0 or 1, got 2")));
+  testing::WriteFile(dir / "solves.csv",
+                     "t,solve_ms,iterations,failed,nominal_fallback\n0,-1,14,0,0\n");
+  EXPECT_THAT([&] { ReadSolves(dir / "solves.csv"); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("solves.csv:2: column 'solve_ms'")));
+}
+
 TEST(RunRecord, InterpolatesStatesAndWrapsAngles) {
   const auto dir = testing::FreshTestDir();
   testing::WriteFile(dir / "trajectory.csv",

@@ -205,6 +205,30 @@ TEST(SimulationTest, AbortingResultRecordsItsRouteAndEndsTheRun) {
   }
 }
 
+// Results with solve figures go to solves.csv, one row per control step at its start time;
+// results without (open loop, a command handed in) leave it empty and solved() false.
+TEST(SimulationTest, SolveFiguresOfEachStepGoToSolvesCsv) {
+  const World world = MakeWorld();
+  Simulation sim(world);
+  sim.Step(Command(1.0));
+  EXPECT_FALSE(sim.solved());
+  EXPECT_EQ(sim.solves_csv(), "t,solve_ms,iterations,failed,nominal_fallback\n");
+  ControlResult solved;
+  solved.command = Command(1.0);
+  solved.solve = SolveEffort{12.5, 7};
+  sim.Step(solved);
+  ControlResult failed = solved;
+  failed.solve = SolveEffort{40, 3000};
+  failed.solve_failed = true;
+  failed.nominal_fallback = true;
+  sim.Step(failed);
+  EXPECT_TRUE(sim.solved());
+  EXPECT_EQ(sim.solves_csv(),
+            "t,solve_ms,iterations,failed,nominal_fallback\n0.1,12.5,7,0,0\n0.2,40,3000,1,1\n");
+  sim.Reset(5);
+  EXPECT_FALSE(sim.solved());
+}
+
 TEST(SimulationTest, InterruptEndsTheRunAsInterrupted) {
   const World world = MakeWorld();
   Simulation sim(world);
