@@ -790,6 +790,63 @@ void DrawClearance(const TrajectoryRecord& trajectory, const WorldSpec& spec,
   Legend(labels, colors, styles);
 }
 
+// Per control step: the solve's wall time against the control period (the real-time budget)
+// and its iterations. A failed solve (the command was a fallback) is a red vertical line
+// through both panels and a red dot; a step where GP-MPC applied the nominal MPC is an orange
+// dot.
+void DrawSolves(const std::vector<SolveStep>& solves, double period_ms, const std::string& title) {
+  std::vector<double> t, failed_t;
+  int nominal_steps = 0;
+  for (const SolveStep& step : solves) {
+    t.push_back(step.t);
+    if (step.failed) failed_t.push_back(step.t);
+    nominal_steps += step.nominal_fallback;
+  }
+  Range tr;
+  tr.Add(t);
+  const Range tp = tr.Padded(0.0, 0.5);
+  const auto panel = [&](const std::function<double(const SolveStep&)>& value, double budget,
+                         const char* label, const std::string& panel_title) {
+    std::vector<double> y;
+    for (const SolveStep& step : solves) y.push_back(value(step));
+    pladv(0);
+    Range yr;
+    yr.Add(y);
+    yr.Add(0.0);
+    yr.Add(budget);
+    const Range yp = yr.Padded(0.05, 0.5);
+    plcol0(kInk);
+    plvsta();
+    plwind(tp.lo, tp.hi, yp.lo, yp.hi);
+    plbox("bcnstg", 0, 0, "bcnstvg", 0, 0);
+    pllab("t (s)", label, panel_title.c_str());
+    HorizontalLine(tp.lo, tp.hi, budget, kOrange);
+    for (double f : failed_t) Line({f, f}, {yp.lo, yp.hi}, kRed, 1, 2.5);
+    Line(t, y, kBlue, 1, 1.5);
+    for (size_t i = 0; i < solves.size(); ++i) {
+      if (solves[i].nominal_fallback) Marker(t[i], y[i], kOrange, 17);
+      if (solves[i].failed) Marker(t[i], y[i], kRed, 17);
+    }
+  };
+  plssub(1, 2);
+  plschr(0, 0.9);
+  panel([](const SolveStep& step) { return step.solve_ms; }, period_ms, "solve time (ms)", title);
+  std::vector<std::string> labels = {"solve time", "control period"};
+  std::vector<int> colors = {kBlue, kOrange}, styles = {1, 2};
+  if (!failed_t.empty()) {
+    labels.push_back("failed solve (" + std::to_string(failed_t.size()) + ")");
+    colors.push_back(kRed), styles.push_back(1);
+  }
+  if (nominal_steps > 0) {
+    labels.push_back("nominal MPC applied (" + std::to_string(nominal_steps) + ", dots)");
+    colors.push_back(kOrange), styles.push_back(1);
+  }
+  Legend(labels, colors, styles);
+  panel([](const SolveStep& step) { return static_cast<double>(step.iterations); },
+        std::numeric_limits<double>::quiet_NaN(), "iterations", "");
+  plssub(1, 1);
+}
+
 }  // namespace
 
 std::vector<fs::path> WriteRunPlots(const RunRecord& record, const World& world,
@@ -811,6 +868,12 @@ std::vector<fs::path> WriteRunPlots(const RunRecord& record, const World& world,
   if (MinClearanceRow(trajectory) >= 0) {
     Append(&written, Figure(out_dir / "clearance",
                             [&] { DrawClearance(trajectory, spec, label + ": clearance"); }));
+  }
+
+  if (!record.solves.empty()) {
+    Append(&written, Figure(out_dir / "mpc_solves", [&] {
+      DrawSolves(record.solves, 1e3 * spec.controller.period, label + ": solves per control step");
+    }));
   }
 
   std::vector<Panel> states = StatePanels({&trajectory});

@@ -10,6 +10,8 @@
 //                the path passes over or under them (3-D worlds only)
 //   clearance    hull clearance vs time with contact, the MPC safety margin, the expected
 //                minimum and the minimum reached (worlds with obstacles or a seabed)
+//   mpc_solves   solve wall time (against the control period) and iterations per control
+//                step, failed solves and GP-MPC's nominal fallbacks marked (runs with solves.csv)
 //   states       u, v, w, r, q, psi, theta, z vs time with the MPC's state bounds (Fig. 8, 10, 12)
 //   inputs       actuator inputs vs time with the actuation limits
 //   tracking_error  |p - p_ref| and per-axis errors vs time, when a reference exists (Fig. 4, 6)

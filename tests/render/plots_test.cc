@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "render/image.h"
@@ -95,6 +97,40 @@ TEST(Plots, TheRouteIsDrawnInEveryPathFigure) {
     EXPECT_EQ(CountColour(without / figure, kRoute, 8), 0) << figure;
     EXPECT_GT(CountColour(with / figure, kRoute, 8), 300) << figure;
   }
+}
+
+// The failed-solve colour (red) of the mpc_solves figure.
+constexpr std::uint8_t kFailure[3] = {214, 39, 40};
+
+// mpc_solves is drawn only for a run with solves.csv; its failure lines and dots appear only
+// when a solve failed, more of them for more failures.
+TEST(Plots, SolvesFigureOnlyForRunsThatSolvedWithFailuresMarked) {
+  RunRecord record = DivingOverTheRock();
+  World world = testing::MakeTestWorld();
+  const fs::path open_loop = testing::FreshTestDir("_open_loop");
+  WriteRunPlots(record, world, open_loop);
+  EXPECT_FALSE(fs::exists(open_loop / "mpc_solves.png"));
+  EXPECT_FALSE(fs::exists(open_loop / "mpc_solves.svg"));
+
+  for (int k = 0; k < 200; ++k) {
+    record.solves.push_back({0.1 * k, 20.0 + 5.0 * std::sin(0.1 * k), 10 + k % 7, false, false});
+  }
+  const fs::path clean = testing::FreshTestDir("_clean");
+  const std::vector<fs::path> written = WriteRunPlots(record, world, clean);
+  ASSERT_TRUE(fs::exists(clean / "mpc_solves.png"));
+  EXPECT_TRUE(fs::exists(clean / "mpc_solves.svg"));
+  EXPECT_NE(std::find(written.begin(), written.end(), clean / "mpc_solves.png"), written.end());
+  EXPECT_EQ(CountColour(clean / "mpc_solves.png", kFailure, 8), 0);
+
+  record.solves[50].failed = true;
+  const fs::path one = testing::FreshTestDir("_one_failure");
+  WriteRunPlots(record, world, one);
+  const int one_failure = CountColour(one / "mpc_solves.png", kFailure, 8);
+  EXPECT_GT(one_failure, 300);
+  for (int k : {80, 120, 160}) record.solves[k].failed = true;
+  const fs::path four = testing::FreshTestDir("_four_failures");
+  WriteRunPlots(record, world, four);
+  EXPECT_GT(CountColour(four / "mpc_solves.png", kFailure, 8), 2 * one_failure);
 }
 
 }  // namespace
