@@ -39,6 +39,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # pkg-config files of some Debian packages (fcl) carry -std=c++11; keep only include dirs,
 # definitions and libraries so C++20 stays in force.

@@ -1,5 +1,5 @@
 #pragma once
-// An 8-bit RGB image, rows top to bottom, and PNG reading/writing (stb).
+// An 8-bit RGB image, rows top to bottom, and PNG writing (zlib) and reading (stb).
 
 #include <cstdint>
 #include <filesystem>

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config ninja-build clang libclang-rt-14-dev clang-format git python3
   libbullet-dev libeigen3-dev coinor-libipopt-dev libfcl-dev libccd-dev
-  libosmesa6-dev libassimp-dev libstb-dev libyaml-cpp-dev
+  libosmesa6-dev libassimp-dev libstb-dev zlib1g-dev libyaml-cpp-dev
   libplplot-dev plplot-driver-cairo ffmpeg
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
