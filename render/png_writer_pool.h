@@ -18,8 +18,9 @@ namespace auvsim {
 
 class PngWriterPool {
  public:
-  // One worker per hardware thread: PNG deflate is the costliest stage of a run with frames,
-  // and the drawing thread waits on llvmpipe's own threads most of the time.
+  // One worker per hardware thread: PNG deflate (about a third of a frame's drawing time on
+  // render_bench's scene) runs beside the drawing, whose thread waits on llvmpipe's own
+  // threads most of the time.
   explicit PngWriterPool(int workers = DefaultWorkers(), size_t max_queued = 8);
   ~PngWriterPool();  // finishes the queue
   PngWriterPool(const PngWriterPool&) = delete;
