@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -134,6 +135,28 @@ class ConservativeMotionValidator : public ob::MotionValidator {
   ClearanceFn clearance_;
   double margin_, radius_, reach_, max_slope_;
 };
+
+// The route's last leg, from the searched path's end (within the goal tolerance) to the goal
+// itself: a turn on the spot to the leg's heading, then a straight line. Checked by the same
+// conservative advancement as the search's motions, with a hull point moving at most `reach`
+// per radian of yaw and one metre per metre of the line.
+bool LegKeepsMargin(const std::function<double(const Pose&)>& clearance, const Pose& from,
+                    const Vec3& to, double heading, double margin, double reach) {
+  const double turn = std::remainder(heading - from.yaw, 2.0 * M_PI);
+  const Vec3 origin(from.x, from.y, from.z);
+  const double length = (to - origin).norm();
+  const double total = reach * std::abs(turn) + length;  // hull displacement over the leg
+  for (double done = 0.0;;) {
+    const double turned = std::min(done, reach * std::abs(turn));
+    const double t = length > 0.0 ? (done - turned) / length : 0.0;
+    const Vec3 p = origin + t * (to - origin);
+    const double yaw = from.yaw + (reach > 0.0 ? turned / reach : 0.0) * (turn < 0 ? -1.0 : 1.0);
+    const double c = clearance({p.x(), p.y(), p.z(), yaw});
+    if (!(c >= margin + RoutePlanner::kStepFloor)) return false;
+    if (done >= total) return true;
+    done = std::min(total, done + (c - margin));
+  }
+}
 
 // The goal: any heading at the goal position (depth only in 3-D), within the goal tolerance.
 class PositionGoal : public ob::GoalSampleableRegion {
@@ -345,12 +368,18 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
     const Pose p = Decode(s);
     poses.push_back({Vec3(p.x, p.y, p.z), p.yaw});
   }
-  // The goal region ends the path within the tolerance: finish at the goal itself.
+  // The goal region ends the path within the tolerance: finish at the goal itself when the last
+  // leg there keeps the margin too (else the route ends where the search did, inside the goal
+  // tolerance).
   const Vec3 end = poses.back().position;
   if ((target - end).norm() > 1e-9) {
     const Vec3 d = target - end;
-    poses.push_back({target, std::hypot(d.x(), d.y()) > 1e-9 ? std::atan2(d.y(), d.x())
-                                                             : poses.back().heading});
+    const double leg_heading =
+        std::hypot(d.x(), d.y()) > 1e-9 ? std::atan2(d.y(), d.x()) : poses.back().heading;
+    const Pose from{end.x(), end.y(), end.z(), poses.back().heading};
+    if (LegKeepsMargin(pose_clearance, from, target, leg_heading, margin, clearance_.HullReach())) {
+      poses.push_back({target, leg_heading});
+    }
   }
   for (const RoutePose& p : poses) {
     out.route_min_clearance_m =

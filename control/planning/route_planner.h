@@ -29,7 +29,8 @@
 //
 // The solution is simplified (OMPL's vertex reduction and shortcutting, fixed step counts) and
 // smoothed (B-spline vertex averaging), every change validated as above, then sampled about
-// kRouteSpacing apart into a Route ending at the goal.
+// kRouteSpacing apart into a Route ending at the goal (when the leg from the path's end to the
+// goal passes the same motion check; else at the path's end, within the goal tolerance).
 
 #include <memory>
 #include <string>
