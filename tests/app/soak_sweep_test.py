@@ -35,9 +35,13 @@ def main():
     assert "samples: 200" in text and "controller.kind: {choice: [mpc, gp_mpc]}" in text
     text = text.replace("samples: 200", "samples: 20")
     text = text.replace("controller.kind: {choice: [mpc, gp_mpc]}", "controller.kind: {choice: [mpc]}")
+    # The sweep's world path is relative to its file: make it absolute, so that the copy lives in
+    # the test's own folder and a killed test leaves nothing in the source tree.
+    world_line = "world: ../worlds/paper/static_c.yaml"
+    assert world_line in text
+    text = text.replace(world_line, f"world: {ROOT / 'worlds/paper/static_c.yaml'}")
     work = pathlib.Path(tempfile.mkdtemp(prefix="auvsim_soak_"))
-    # The sweep's paths are relative to its file: keep it beside the original.
-    sweep = ROOT / "bench" / f".soak_ci_{work.name}.yaml"
+    sweep = work / "soak.yaml"
     sweep.write_text(text)
     failures = []
     try:
@@ -66,7 +70,6 @@ def main():
         if " 0 pending" not in status:
             failures.append(f"runs left pending: {status}")
     finally:
-        sweep.unlink(missing_ok=True)
         if not failures:
             shutil.rmtree(work, ignore_errors=True)
     for f in failures:
