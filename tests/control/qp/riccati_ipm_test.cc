@@ -108,6 +108,24 @@ bool AllFinite(const OcpQpIterate& w) {
   return true;
 }
 
+// Our solution of `qp` against Ipopt's: the primal distance within `primal_tolerance`, the
+// objective to 1e-8 relative, every KKT residual within `kkt_tolerance`. Returns ours.
+QpResult ExpectMatchesIpopt(const OcpQp& qp, double primal_tolerance, double kkt_tolerance) {
+  const QpResult ours = RiccatiIpm().Solve(qp);
+  EXPECT_TRUE(ours.ok()) << QpStatusName(ours.status) << ": " << ours.message;
+  if (!ours.ok()) return ours;
+  const testing::IpoptQpSolution reference = testing::SolveWithIpopt(qp);
+  EXPECT_TRUE(reference.ok) << reference.status;
+  if (!reference.ok) return ours;
+  EXPECT_LE(PrimalDistance(ours.solution, reference.primal), primal_tolerance);
+  EXPECT_NEAR(testing::QpObjective(qp, ours.solution), reference.objective,
+              1e-8 * (1.0 + std::abs(reference.objective)));
+  const KktResiduals r = ComputeKktResiduals(qp, ours.solution);
+  EXPECT_LE(r.Max(), kkt_tolerance) << "stationarity " << r.stationarity << " dynamics "
+                                    << r.dynamics << " complementarity " << r.complementarity;
+  return ours;
+}
+
 TEST(RiccatiIpm, MatchesIpoptOnRandomStageStructuredQps) {
   struct Shape {
     int nx, nu, horizon, slacks;
@@ -117,17 +135,8 @@ TEST(RiccatiIpm, MatchesIpoptOnRandomStageStructuredQps) {
     for (unsigned seed = 1; seed <= 4; ++seed) {
       SCOPED_TRACE("nx " + std::to_string(shape.nx) + " seed " + std::to_string(seed));
       const OcpQp qp = RandomQp(seed, shape.nx, shape.nu, shape.horizon, shape.slacks);
-      const QpResult ours = RiccatiIpm().Solve(qp);
-      ASSERT_TRUE(ours.ok()) << QpStatusName(ours.status) << ": " << ours.message;
-      const testing::IpoptQpSolution reference = testing::SolveWithIpopt(qp);
-      ASSERT_TRUE(reference.ok) << reference.status;
-      EXPECT_LE(PrimalDistance(ours.solution, reference.primal), 1e-8);
-      EXPECT_NEAR(testing::QpObjective(qp, ours.solution), reference.objective,
-                  1e-8 * (1.0 + std::abs(reference.objective)));
-      const KktResiduals r = ComputeKktResiduals(qp, ours.solution);
-      EXPECT_LE(r.Max(), 1e-8) << "stationarity " << r.stationarity << " dynamics " << r.dynamics
-                               << " complementarity " << r.complementarity;
-      active_total += ActiveRows(qp, ours.solution);
+      const QpResult ours = ExpectMatchesIpopt(qp, 1e-8, 1e-8);
+      if (ours.ok()) active_total += ActiveRows(qp, ours.solution);
     }
   }
   // The comparison means something only if inequality rows bind at the optima.
@@ -149,16 +158,9 @@ TEST(RiccatiIpm, LargeSlackPenaltiesSolveToIpoptsSolutionInFewIterations) {
         qp.stages[k].r[2 + i] = 1e5;
       }
     }
-    const QpResult ours = RiccatiIpm().Solve(qp);
-    ASSERT_TRUE(ours.ok()) << QpStatusName(ours.status) << ": " << ours.message;
-    const testing::IpoptQpSolution reference = testing::SolveWithIpopt(qp);
-    ASSERT_TRUE(reference.ok) << reference.status;
     // The stopping test is relative to the data's scale (2e5 here): the primal solution is
     // good to about 1e-7 against Ipopt's, the objective to 1e-9 (ours the lower).
-    EXPECT_LE(PrimalDistance(ours.solution, reference.primal), 1e-6);
-    EXPECT_NEAR(testing::QpObjective(qp, ours.solution), reference.objective,
-                1e-8 * (1.0 + std::abs(reference.objective)));
-    EXPECT_LE(ComputeKktResiduals(qp, ours.solution).Max(), 1e-9 * 2e5);
+    const QpResult ours = ExpectMatchesIpopt(qp, 1e-6, 1e-9 * 2e5);
     iterations = std::max(iterations, ours.iterations);
   }
   EXPECT_LE(iterations, 20);
