@@ -352,7 +352,8 @@ struct HullClearance::Impl {
     return Convex(axis, o, st);
   }
 
-  // Lower bound on One(axis, st).clearance (HullClearance::BoundedClearance).
+  // Lower bound on One(axis, st).clearance, from an enclosing shape whose distance to the hull
+  // axis is closed-form (the broad phase of Nearest).
   double LowerBound(const Segment& axis, const ObstacleState& st) const {
     const Obstacle& o = At(st.id);
     if (const auto* c = std::get_if<CylinderObstacle>(&o.shape)) {
@@ -362,6 +363,34 @@ struct HullClearance::Impl {
     }
     // Ellipsoids and meshes: the bounding sphere (an ellipsoid's is its largest semi-axis).
     return SegmentPointDistance(axis.a, axis.b, BoundCenter(o, st)) - o.bound_radius - radius;
+  }
+
+  // The broad phase of Measure and BoundedClearance: the seabed, then the obstacles by
+  // increasing LowerBound, the rest skipped once a bound reaches min(best exact, needed). Returns
+  // the best exact sample found; *lower (if given) gets min(its clearance, the first bound
+  // skipped): a lower bound on the clearance that equals it when below `needed`.
+  ClearanceSample Nearest(const Segment& axis, const ObstacleStates& obstacles, double needed,
+                          double* lower) const {
+    ClearanceSample best = Seabed(axis);
+    std::vector<std::pair<double, const ObstacleState*>> candidates;
+    candidates.reserve(obstacles.size());
+    for (const ObstacleState& st : obstacles) {
+      const double bound = LowerBound(axis, st);
+      if (bound < best.clearance) candidates.emplace_back(bound, &st);
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    double skipped = kInf;
+    for (const auto& [bound, st] : candidates) {
+      if (bound >= std::min(best.clearance, needed)) {
+        skipped = bound;
+        break;
+      }
+      ClearanceSample c = One(axis, *st);
+      if (c.clearance < best.clearance) best = c;
+    }
+    if (lower != nullptr) *lower = std::min(best.clearance, skipped);
+    return best;
   }
 
   ClearanceSample Seabed(const Segment& axis) const {
@@ -422,25 +451,7 @@ HullClearance& HullClearance::operator=(HullClearance&&) noexcept = default;
 ClearanceSample HullClearance::Measure(const VehicleState& s, const ObstacleStates& obstacles,
                                        double time) const {
   Vec3 center;
-  const Segment axis = impl_->HullAxis(s, &center);
-  ClearanceSample best = impl_->Seabed(axis);
-  // Broad phase: a lower bound on each obstacle's clearance from bounding spheres; visit in
-  // increasing bound and stop once no remaining obstacle can beat the best found.
-  std::vector<std::pair<double, const ObstacleState*>> candidates;
-  candidates.reserve(obstacles.size());
-  for (const ObstacleState& st : obstacles) {
-    const Obstacle& o = impl_->At(st.id);
-    const double lower =
-        (impl_->BoundCenter(o, st) - center).norm() - o.bound_radius - impl_->hull_half_length;
-    if (lower < best.clearance) candidates.emplace_back(lower, &st);
-  }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const auto& x, const auto& y) { return x.first < y.first; });
-  for (const auto& [lower, st] : candidates) {
-    if (lower >= best.clearance) break;
-    ClearanceSample c = impl_->One(axis, *st);
-    if (c.clearance < best.clearance) best = c;
-  }
+  ClearanceSample best = impl_->Nearest(impl_->HullAxis(s, &center), obstacles, kInf, nullptr);
   best.time = time;
   return best;
 }
@@ -448,23 +459,9 @@ ClearanceSample HullClearance::Measure(const VehicleState& s, const ObstacleStat
 double HullClearance::BoundedClearance(const VehicleState& s, const ObstacleStates& obstacles,
                                        double needed) const {
   Vec3 center;
-  const Segment axis = impl_->HullAxis(s, &center);
-  double best = impl_->Seabed(axis).clearance;
-  std::vector<std::pair<double, const ObstacleState*>> candidates;
-  candidates.reserve(obstacles.size());
-  for (const ObstacleState& st : obstacles) {
-    const double lower = impl_->LowerBound(axis, st);
-    if (lower < best) candidates.emplace_back(lower, &st);
-  }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const auto& x, const auto& y) { return x.first < y.first; });
-  // Once a bound reaches min(best, needed), every obstacle left is at least that far: the
-  // result min(best, bound) is a lower bound, and exact when below `needed`.
-  for (const auto& [lower, st] : candidates) {
-    if (lower >= std::min(best, needed)) return std::min(best, lower);
-    best = std::min(best, impl_->One(axis, *st).clearance);
-  }
-  return best;
+  double lower = kInf;
+  impl_->Nearest(impl_->HullAxis(s, &center), obstacles, needed, &lower);
+  return lower;
 }
 
 ClearanceSample HullClearance::MeasureObstacle(const VehicleState& s,

@@ -44,18 +44,18 @@ class HullClearance {
   HullClearance& operator=(HullClearance&&) noexcept;
 
   // Minimum signed clearance over all obstacles (poses from `obstacles`, matched by id) and the
-  // seabed. `time` is copied into the sample.
+  // seabed. `time` is copied into the sample. Broad phase: obstacles are visited by increasing
+  // lower bound from an enclosing shape whose distance to the hull axis is closed-form (the
+  // infinite vertical circular cylinder of an elliptic cylinder's larger radius, the sphere of
+  // an ellipsoid's largest semi-axis, a mesh's bounding sphere), the rest skipped once a bound
+  // reaches the best exact value.
   ClearanceSample Measure(const VehicleState& s, const ObstacleStates& obstacles,
                           double time = 0.0) const;
 
   // A lower bound on Measure's clearance that equals it whenever it is below `needed` (with
-  // `needed` = inf, Measure's clearance itself). Obstacles are visited by increasing lower bound
-  // from an enclosing shape around which the distance to the hull axis is closed-form (the
-  // infinite vertical circular cylinder of an elliptic cylinder's larger radius, the sphere of
-  // an ellipsoid's largest semi-axis, a mesh's bounding sphere) and the rest skipped once the
-  // bound reaches the best exact value or `needed`. For a check "clearance >= needed" and a
-  // conservative step by the clearance (a planner's), at a fraction of Measure's cost among
-  // tall cylinders, whose bounding spheres bound nothing.
+  // `needed` = inf, Measure's clearance itself): the same broad phase, stopped also once a bound
+  // reaches `needed`. For a check "clearance >= needed" and a conservative step by the clearance
+  // (a planner's).
   double BoundedClearance(const VehicleState& s, const ObstacleStates& obstacles,
                           double needed) const;
 
