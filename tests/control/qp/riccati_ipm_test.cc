@@ -123,6 +123,20 @@ QpResult ExpectMatchesIpopt(const OcpQp& qp, double primal_tolerance, double kkt
   const KktResiduals r = ComputeKktResiduals(qp, ours.solution);
   EXPECT_LE(r.Max(), kkt_tolerance) << "stationarity " << r.stationarity << " dynamics "
                                     << r.dynamics << " complementarity " << r.complementarity;
+  // The solver's termination measures come from its own residuals (no second evaluation of the
+  // stage products): they must be ComputeKktResiduals' at the returned point, to rounding.
+  double scale = 1.0;  // the cost data's largest entry
+  auto largest = [](const auto& m) { return m.size() > 0 ? m.cwiseAbs().maxCoeff() : 0.0; };
+  for (const OcpQpStage& stage : qp.stages) {
+    scale =
+        std::max({scale, largest(stage.Q), largest(stage.R), largest(stage.q), largest(stage.r)});
+  }
+  const double rounding = 1e-12 * scale;
+  EXPECT_NEAR(ours.residuals.stationarity, r.stationarity, rounding);
+  EXPECT_NEAR(ours.residuals.dynamics, r.dynamics, rounding);
+  EXPECT_NEAR(ours.residuals.inequality, r.inequality, rounding);
+  EXPECT_NEAR(ours.residuals.dual, r.dual, rounding);
+  EXPECT_NEAR(ours.residuals.complementarity, r.complementarity, rounding);
   return ours;
 }
 
