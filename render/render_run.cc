@@ -96,6 +96,7 @@ RenderReport RenderRunDirectory(const std::filesystem::path& run_dir, const Worl
     const std::unique_ptr<GlContext> context =
         CreateGlContext(options.backend.value_or(spec.backend), &fallback_note);
     if (!fallback_note.empty()) log(fallback_note);
+    report.gl_backend = context->backend();
     report.gl_version = context->version();
     report.gl_renderer = context->renderer();
     log("GL " + report.gl_version + " on " + report.gl_renderer + " (" + context->backend() + ")");

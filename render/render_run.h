@@ -49,6 +49,8 @@ struct RenderReport {
   double seconds_plots = 0.0;
   double seconds_total = 0.0;  // wall time of the whole call
   std::string gl_version, gl_renderer;
+  // The context's backend: egl or osmesa (what "auto" chose).
+  std::string gl_backend;
   std::filesystem::path video;               // empty when no video was written
   std::vector<std::filesystem::path> plots;  // files written
   std::vector<std::string> warnings;         // ffmpeg missing/failing, plot errors, size fixes

@@ -16,6 +16,7 @@ import pathlib as _pathlib
 
 from . import _auvsim
 from ._auvsim import (  # noqa: F401  (re-exported API)
+    RENDER_BACKENDS,
     Controller,
     Obstacle,
     Plan,
@@ -33,7 +34,7 @@ __all__ = [
     "World", "WorldError", "load_world", "load_world_string", "Simulation", "SimulationDone",
     "Plan", "Obstacle", "Controller", "MpcController", "GpMpcController", "OpenLoopController",
     "BuiltInController", "run", "render_run", "plot_runs", "RenderError", "VectorEnv",
-    "STATE_NAMES",
+    "STATE_NAMES", "RENDER_BACKENDS",
 ]
 
 STATE_NAMES = ("x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r")

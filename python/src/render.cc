@@ -71,8 +71,8 @@ RunRecord RecordOf(const Simulation& sim) {
 }  // namespace
 
 py::array_t<std::uint8_t> RenderFrame(PySimulation& s, std::optional<int> width,
-                                      std::optional<int> height,
-                                      std::optional<std::string> camera) {
+                                      std::optional<int> height, std::optional<std::string> camera,
+                                      std::optional<std::string> backend) {
   const World& world = *s.world()->world;
   const RenderSpec& spec = world.spec.render;
   const int w = width.value_or(spec.width), h = height.value_or(spec.height);
@@ -82,10 +82,12 @@ py::array_t<std::uint8_t> RenderFrame(PySimulation& s, std::optional<int> width,
   }
   CameraSettings settings{camera.value_or(spec.camera), spec.camera_position, spec.camera_target};
   CheckCameraMode(settings.mode);  // std::invalid_argument -> ValueError
+  const std::string requested = backend.value_or(spec.backend);
   std::unique_ptr<LiveRenderer>& renderer = s.renderer();
-  if (!renderer || renderer->drawer().width() != w || renderer->drawer().height() != h) {
+  if (!renderer || renderer->drawer().width() != w || renderer->drawer().height() != h ||
+      renderer->requested() != requested) {
     renderer.reset();
-    renderer = std::make_unique<LiveRenderer>(w, h);
+    renderer = std::make_unique<LiveRenderer>(w, h, requested);
   }
   Image image;
   {
@@ -103,8 +105,9 @@ py::array_t<std::uint8_t> RenderFrame(PySimulation& s, std::optional<int> width,
 }
 
 py::dict RenderRun(const std::filesystem::path& dir, const World& world, bool frames, bool video,
-                   bool plots) {
+                   bool plots, std::optional<std::string> backend) {
   RenderOptions options;
+  options.backend = backend;
   options.frames = frames;
   options.video = video;
   options.plots = plots;
@@ -122,6 +125,7 @@ py::dict RenderRun(const std::filesystem::path& dir, const World& world, bool fr
   d["video"] = report.video.empty() ? py::object(py::none()) : py::cast(report.video);
   d["plots"] = report.plots;
   d["warnings"] = report.warnings;
+  d["gl_backend"] = report.gl_backend;
   d["gl_renderer"] = report.gl_renderer;
   return d;
 }
@@ -130,13 +134,17 @@ void BindRender(py::module_& m) {
   py::register_exception<GlContextError>(m, "RenderError", PyExc_RuntimeError);
   m.def(
       "render_run",
-      [](const std::filesystem::path& dir, bool frames, bool video, bool plots) {
+      [](const std::filesystem::path& dir, bool frames, bool video, bool plots,
+         std::optional<std::string> backend) {
         const World world = CompileWorld(LoadWorldFile(dir / run_schema::kResolvedWorldFile));
-        return RenderRun(dir, world, frames, video, plots);
+        return RenderRun(dir, world, frames, video, plots, backend);
       },
       py::arg("dir"), py::arg("frames") = true, py::arg("video") = true, py::arg("plots") = true,
+      py::arg("backend") = py::none(),
       "Re-renders a finished run folder (frames/, video.mp4, plots/) as `auvsim render DIR`; "
-      "returns the report.");
+      "`backend` (auto, egl, osmesa) overrides the world's render.backend. Returns the report "
+      "(gl_backend: the backend used).");
+  m.attr("RENDER_BACKENDS") = GlContextBackends();
   m.def(
       "plot_runs",
       [](const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {

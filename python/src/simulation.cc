@@ -346,14 +346,23 @@ void BindSimulation(py::module_& m) {
       .def(
           "render",
           [](PySimulation& s, std::optional<int> width, std::optional<int> height,
-             std::optional<std::string> camera) {
+             std::optional<std::string> camera, std::optional<std::string> backend) {
             PySimulation::InUse in_use(s, "render()");
-            return RenderFrame(s, width, height, camera);
+            return RenderFrame(s, width, height, camera, backend);
           },
           py::arg("width") = py::none(), py::arg("height") = py::none(),
-          py::arg("camera") = py::none(),
-          "The current frame as an (H, W, 3) uint8 array (OSMesa, no display); size and camera "
-          "default to the world's render block.");
+          py::arg("camera") = py::none(), py::arg("backend") = py::none(),
+          "The current frame as an (H, W, 3) uint8 array, drawn off-screen (no display); size, "
+          "camera and GL backend (auto: EGL, else OSMesa; egl; osmesa) default to the world's "
+          "render block.")
+      .def_property_readonly(
+          "render_backend",
+          [](PySimulation& s) -> py::object {
+            PySimulation::InUse in_use(s, "render_backend");
+            if (!s.renderer()) return py::none();
+            return py::cast(s.renderer()->context().backend());
+          },
+          "The GL backend of the last render() (egl or osmesa), None before the first.");
 }
 
 }  // namespace auvsim::python
