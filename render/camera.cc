@@ -8,9 +8,12 @@
 namespace auvsim {
 namespace {
 
-constexpr double kChaseDistance = 4.0;  // m behind the CB
-constexpr double kChaseHeight = 1.3;    // m above
-constexpr double kOrbitRadius = 7.0;    // m around the vehicle
+// Chase: behind and above the CB along the filtered heading, looking at a point ahead at the
+// vehicle's depth, so the vehicle sits below the centre and what lies ahead fills the frame.
+constexpr double kChaseDistance = 3.6;   // m behind the CB
+constexpr double kChaseHeight = 1.0;     // m above
+constexpr double kChaseLookAhead = 6.0;  // m ahead of the CB
+constexpr double kOrbitRadius = 7.0;     // m around the vehicle
 constexpr double kOrbitHeight = 2.5;
 constexpr double kOrbitPeriod = 40.0;  // s per revolution
 constexpr double kTopMargin = 1.1;     // fraction of the fitted extent
@@ -34,11 +37,12 @@ CameraView MakeCameraView(const CameraSettings& settings, const Scene& scene, do
   view.far_plane = FarPlane(scene);
   const Vec3 vehicle = scene.vehicle.position;
   if (settings.mode == "chase") {
-    // Heading only: pitch and roll would make the camera sway with every wave of the plan.
-    const double psi = scene.vehicle.euler.z();
+    // Heading only, and filtered: pitch and roll would make the camera sway with every wave of
+    // the plan, and they read against the level seabed and horizon this way.
+    const double psi = scene.view_heading;
     const Vec3 heading(std::cos(psi), std::sin(psi), 0.0);
     view.eye = vehicle - kChaseDistance * heading - Vec3(0, 0, kChaseHeight);
-    view.target = vehicle + 1.5 * heading;
+    view.target = vehicle + kChaseLookAhead * heading;
   } else if (settings.mode == "orbit") {
     const double angle = 2.0 * std::numbers::pi * scene.time / kOrbitPeriod;
     view.eye = vehicle + kOrbitRadius * Vec3(std::cos(angle), std::sin(angle), 0.0) -

@@ -308,8 +308,8 @@ struct GlDrawer::Impl {
     }
   }
 
-  void DrawOverlay(const std::vector<OverlayText>& items) {
-    if (items.empty()) return;
+  void DrawOverlay(const std::vector<OverlayLine>& lines, const std::vector<OverlayText>& items) {
+    if (lines.empty() && items.empty()) return;
     // Overlay coordinates are in font units (one stb_easy_font pixel); scaled with the frame.
     const float scale = static_cast<float>(std::max(1, height / 240));
     glUseProgram(overlay_program);
@@ -317,6 +317,26 @@ struct GlDrawer::Impl {
                 static_cast<float>(height));
     glBindVertexArray(overlay_vao);
     glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo);
+    glLineWidth(scale);
+    for (const OverlayLine& line : lines) {
+      if (line.points.size() < 2) continue;
+      for (const float shadow : {1.0f, 0.0f}) {  // a dark copy one pixel down-right, as text
+        scratch.clear();
+        for (const Eigen::Vector2d& p : line.points) {
+          scratch.push_back(static_cast<float>(p.x()) * scale + shadow);
+          scratch.push_back(static_cast<float>(p.y()) * scale + shadow);
+        }
+        glBufferData(GL_ARRAY_BUFFER, scratch.size() * sizeof(float), scratch.data(),
+                     GL_STREAM_DRAW);
+        if (shadow > 0) {
+          glUniform4f(Uniform(overlay_program, "u_color"), 0, 0, 0, 0.6f);
+        } else {
+          glUniform4f(Uniform(overlay_program, "u_color"), line.color.r, line.color.g, line.color.b,
+                      line.color.a);
+        }
+        glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(line.points.size()));
+      }
+    }
     for (const OverlayText& item : items) {
       std::string text = item.text;
       const int quads = stb_easy_font_print(0, 0, text.data(), nullptr, font_buffer.data(),
@@ -466,7 +486,7 @@ void GlDrawer::Draw(const Scene& scene, const CameraView& camera) {
   glDepthMask(GL_TRUE);
 
   glDisable(GL_DEPTH_TEST);
-  d.DrawOverlay(scene.overlay);
+  d.DrawOverlay(scene.overlay_lines, scene.overlay);
   glDisable(GL_BLEND);
   glBindVertexArray(0);
 

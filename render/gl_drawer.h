@@ -2,7 +2,7 @@
 // Draws an abstract Scene with OpenGL 3.3 core into a framebuffer object it owns, and reads the
 // result back as an Image. Shaders: Lambert lighting with an underwater look (sunlight that fades
 // and turns blue with depth, distance fog towards the water colour), translucent constraint
-// shells, and a bitmap-font text overlay.
+// shells, and an overlay of bitmap-font text and lines (the attitude indicator).
 
 #include <memory>
 

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "engine/geometry/pose.h"
+#include "render/attitude_indicator.h"
 
 namespace auvsim {
 namespace {
@@ -39,6 +40,18 @@ constexpr int kGaugeCells = 16;
 constexpr double kGaugeFullScale = 5.0;
 constexpr double kGaugeNearFactor = 3.0;  // "near" below this many safety margins
 constexpr Color kTextColor{1.0f, 1.0f, 1.0f, 1.0f};
+
+// The attitude indicator right of the text block, in font units.
+const Eigen::Vector2d kAttitudeCentre(150.0, 30.0);
+constexpr double kAttitudeRadius = 22.0;
+
+// The chase view's heading filter: an exponential moving average of the heading's unit vector
+// with this time constant, sampled every kViewHeadingStep over kViewHeadingWindow time
+// constants of the past (weights beyond are below 2 %). Fixed steps, not rows, so the cost per
+// frame does not grow with the output rate.
+constexpr double kViewHeadingTimeConstant = 0.8;  // s
+constexpr double kViewHeadingStep = 0.05;         // s
+constexpr double kViewHeadingWindow = 4.0;        // time constants
 
 std::shared_ptr<const TriangleMesh> MakeSphere(int stacks, int slices) {
   auto mesh = std::make_shared<TriangleMesh>();
@@ -193,6 +206,7 @@ Scene SceneBuilder::Build(double time) const {
   scene.bounds = bounds_;
   const TrajectoryRecord& trajectory = record_.trajectory;
   scene.vehicle = trajectory.StateAt(time);
+  scene.view_heading = ViewHeading(time);
 
   AddVehicle(scene.vehicle, trajectory.InputsAt(time), &scene);
   AddObstacles(time, &scene);
@@ -222,6 +236,23 @@ Scene SceneBuilder::Build(double time) const {
   if (options_.constraint_shells) AddConstraintShells(time, &scene);
   if (options_.overlay) AddOverlay(time, scene.vehicle, &scene);
   return scene;
+}
+
+double SceneBuilder::ViewHeading(double time) const {
+  const TrajectoryRecord& trajectory = record_.trajectory;
+  const int steps =
+      static_cast<int>(std::ceil(kViewHeadingWindow * kViewHeadingTimeConstant / kViewHeadingStep));
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (int k = 0; k <= steps; ++k) {
+    const double t = time - k * kViewHeadingStep;
+    if (t < trajectory.start()) break;
+    const double psi = trajectory.StateAt(t).euler.z();
+    sum += std::exp(-k * kViewHeadingStep / kViewHeadingTimeConstant) *
+           Eigen::Vector2d(std::cos(psi), std::sin(psi));
+  }
+  // Before the record starts (or on a heading that averages out) the heading now.
+  if (sum.norm() < 1e-9) return trajectory.StateAt(time).euler.z();
+  return std::atan2(sum.y(), sum.x());
 }
 
 void SceneBuilder::AddVehicle(const VehicleState& state, const Eigen::VectorXd& inputs,
@@ -332,21 +363,25 @@ void SceneBuilder::AddOverlay(double time, const VehicleState& state, Scene* sce
   for (size_t i = 0; i < lines.size(); ++i) {
     scene->overlay.push_back({lines[i], 4, 4 + 11 * static_cast<int>(i), kTextColor});
   }
-  if (!std::isfinite(clearance)) return;
-  // The gauge: filled cells for the clearance left, coloured by how close the hull is to the
-  // MPC's safety margin (or to contact for open loop).
-  const double margin =
-      world_.spec.controller.kind == "open_loop" ? 0.0 : world_.spec.controller.mpc.safety_margin;
-  const int filled = std::clamp(
-      static_cast<int>(std::lround(kGaugeCells * clearance / kGaugeFullScale)), 0, kGaugeCells);
-  const Color tone = clearance <= margin                            ? kGaugeUnsafe
-                     : clearance <= kGaugeNearFactor * margin + 0.5 ? kGaugeNear
-                                                                    : kGaugeSafe;
-  std::string gauge(kGaugeCells + 2, '.');
-  gauge.front() = '[';
-  gauge.back() = ']';
-  std::fill_n(gauge.begin() + 1, filled, '#');
-  scene->overlay.push_back({gauge, 4, 4 + 11 * static_cast<int>(lines.size()), tone});
+  if (std::isfinite(clearance)) {
+    // The gauge: filled cells for the clearance left, coloured by how close the hull is to the
+    // MPC's safety margin (or to contact for open loop).
+    const double margin =
+        world_.spec.controller.kind == "open_loop" ? 0.0 : world_.spec.controller.mpc.safety_margin;
+    const int filled = std::clamp(
+        static_cast<int>(std::lround(kGaugeCells * clearance / kGaugeFullScale)), 0, kGaugeCells);
+    const Color tone = clearance <= margin                            ? kGaugeUnsafe
+                       : clearance <= kGaugeNearFactor * margin + 0.5 ? kGaugeNear
+                                                                      : kGaugeSafe;
+    std::string gauge(kGaugeCells + 2, '.');
+    gauge.front() = '[';
+    gauge.back() = ']';
+    std::fill_n(gauge.begin() + 1, filled, '#');
+    scene->overlay.push_back({gauge, 4, 4 + 11 * static_cast<int>(lines.size()), tone});
+  }
+  AttitudeIndicator attitude = MakeAttitudeIndicator(state.euler, kAttitudeCentre, kAttitudeRadius);
+  scene->overlay_lines = std::move(attitude.lines);
+  scene->overlay.insert(scene->overlay.end(), attitude.labels.begin(), attitude.labels.end());
 }
 
 }  // namespace auvsim

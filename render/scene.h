@@ -45,13 +45,24 @@ struct OverlayText {
   Color color;
 };
 
+// A polyline in the overlay, in the font units of OverlayText (origin top-left, y down).
+struct OverlayLine {
+  std::vector<Eigen::Vector2d> points;
+  Color color;
+};
+
 struct Scene {
   double time = 0.0;
   VehicleState vehicle;
+  // The heading a chase view follows: the vehicle's yaw low-pass filtered over the recorded
+  // past only, so yaw jitter does not shake the picture and a live frame (sim.render()) equals
+  // the re-rendered one.
+  double view_heading = 0.0;
   Eigen::AlignedBox3d bounds;  // extent of the whole run (path, obstacles, goal), NED
   std::vector<SceneMesh> meshes;
   std::vector<ScenePolyline> lines;
   std::vector<OverlayText> overlay;
+  std::vector<OverlayLine> overlay_lines;  // drawn under the text
 };
 
 struct SceneOptions {
@@ -87,6 +98,7 @@ class SceneBuilder {
   void AddConstraintShells(double time, Scene* scene) const;
   void AddMissionMarkers(double time, Scene* scene) const;
   void AddOverlay(double time, const VehicleState& state, Scene* scene) const;
+  double ViewHeading(double time) const;
 
   const World& world_;
   const RunRecord& record_;

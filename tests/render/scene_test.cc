@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "render/camera.h"
 #include "tests/support/run_fixture.h"
 
@@ -49,12 +52,14 @@ TEST_F(SceneTest, HoldsVehicleObstaclesSeabedAndMissionMarkers) {
   EXPECT_EQ(scene.lines[0].points.size(), 21u);
   EXPECT_NEAR(scene.lines[0].points.back().x(), 3.0, 1e-9);
   EXPECT_EQ(scene.lines[1].points.size(), 5u);
-  ASSERT_EQ(scene.overlay.size(), 5u);
+  ASSERT_EQ(scene.overlay.size(), 8u);  // 4 lines, the gauge, the attitude indicator's 3 labels
   EXPECT_THAT(scene.overlay[0].text, ::testing::HasSubstr("2.00 s"));
   EXPECT_THAT(scene.overlay[3].text, ::testing::HasSubstr("9.60 m"));
   // The gauge saturates above its 5 m full scale and is green far from the 0.3 m margin.
   EXPECT_EQ(scene.overlay[4].text, "[################]");
   EXPECT_GT(scene.overlay[4].color.g, 0.9f);
+  EXPECT_THAT(scene.overlay[5].text, ::testing::HasSubstr("heading"));
+  EXPECT_FALSE(scene.overlay_lines.empty());
 }
 
 TEST_F(SceneTest, ClearanceGaugeFillsWithClearanceAndTurnsRedInsideTheMargin) {
@@ -147,7 +152,43 @@ TEST_F(SceneTest, NoSeabedWhenInfiniteAndOptionalLayers) {
   EXPECT_EQ(Count(scene, builder.primitives().quad, Material::kSeabed), 0);
   EXPECT_EQ(Count(scene, builder.primitives().cylinder, Material::kShell), 0);
   EXPECT_TRUE(scene.overlay.empty());
+  EXPECT_TRUE(scene.overlay_lines.empty());
   EXPECT_EQ(scene.lines.size(), 2u);  // trail + reference
+}
+
+// The chase view's heading is the recorded yaw low-pass filtered over the past: yaw jitter
+// averages out, a turn is followed with a lag, and rows after the frame's time do not count.
+TEST_F(SceneTest, ViewHeadingFiltersYawJitterAndFollowsTurns) {
+  TrajectoryRecord& trajectory = record_.trajectory;  // 10 Hz rows over 4 s
+  for (int i = 0; i < trajectory.rows(); ++i) {
+    trajectory.states[i].euler.z() = 0.6 + (i % 2 ? 0.12 : -0.12);
+  }
+  const Scene jittery = SceneBuilder(world_, record_).Build(3.0);
+  EXPECT_NEAR(std::abs(jittery.vehicle.euler.z() - 0.6), 0.12, 1e-9);
+  EXPECT_NEAR(jittery.view_heading, 0.6, 0.02);
+
+  // A turn from 0 to 1 rad between t = 0.5 and 1 s: lagging at 1 s, settled 3 s later.
+  for (int i = 0; i < trajectory.rows(); ++i) {
+    trajectory.states[i].euler.z() = std::clamp(2.0 * (trajectory.t[i] - 0.5), 0.0, 1.0);
+  }
+  const SceneBuilder turning(world_, record_);
+  EXPECT_GT(turning.Build(1.0).view_heading, 0.1);
+  EXPECT_LT(turning.Build(1.0).view_heading, 0.7);
+  EXPECT_NEAR(turning.Build(4.0).view_heading, 1.0, 0.03);
+  // The chase camera sits behind the vehicle along the view heading, not the yaw now.
+  const Scene lagging = turning.Build(1.0);
+  const Vec3 back = lagging.vehicle.position - MakeCameraView({"chase"}, lagging, 1.5).eye;
+  EXPECT_NEAR(std::atan2(back.y(), back.x()), lagging.view_heading, 1e-9);
+
+  // Causal: a record cut just after the frame's time gives the same heading.
+  RunRecord cut = record_;
+  const int keep = 11;  // rows t = 0 .. 1.0 s
+  cut.trajectory.t.resize(keep);
+  cut.trajectory.states.resize(keep);
+  cut.trajectory.inputs.resize(keep);
+  cut.trajectory.clearance.resize(keep);
+  cut.trajectory.reference.resize(keep);
+  EXPECT_DOUBLE_EQ(SceneBuilder(world_, cut).Build(1.0).view_heading, lagging.view_heading);
 }
 
 TEST_F(SceneTest, CamerasLookAtTheVehicleOrFitTheRun) {
