@@ -1,16 +1,23 @@
 // Render throughput at 640x480 on a showcase-like scene (vehicle, six obstacles, seabed, trail,
-// plan, constraint shells, overlay), plus the cost of each output stage and a whole 60 s run's
-// video at 30 fps (1801 frames). Figures only; nothing is asserted.
+// plan, constraint shells, overlay): frames per second per camera and backend, the cost of each
+// output stage (PNG, video encoding), and a whole 60 s run at 30 fps (1801 frames) through
+// RenderRunDirectory with video and plots, and with or without PNG frames: the issue's
+// throughput figure. Figures only; nothing is asserted. The synthetic run lives in a fresh
+// temporary folder, removed at exit.
 //
-//   build-render/bench/render_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only
+//   build/bench/render_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only
 
 #include <benchmark/benchmark.h>
+
+#include <stdlib.h>  // mkdtemp
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "engine/record/csv_writer.h"
 #include "engine/record/run_schema.h"
@@ -56,16 +63,21 @@ World ShowcaseWorld() {
   return world;
 }
 
-// A 60 s weaving run at 1.5 m/s recorded at 20 Hz with a plan and shells every row.
-fs::path WriteShowcaseRun() {
-  const fs::path dir = fs::temp_directory_path() / "auvsim_render_bench";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+fs::path MakeUniqueTempDir() {
+  std::string pattern = (fs::temp_directory_path() / "auvsim_render_bench_XXXXXX").string();
+  if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp " + pattern + " failed");
+  return pattern;
+}
+
+// A 60 s weaving run at 1.5 m/s recorded at 20 Hz with a plan, shells and a solve every row
+// (so the plots are those of an MPC run).
+void WriteShowcaseRun(const fs::path& dir) {
   std::ofstream trajectory(dir / "trajectory.csv"), plan(dir / "plan.csv"),
-      constraints(dir / "constraints.csv");
+      constraints(dir / "constraints.csv"), solves(dir / "solves.csv");
   trajectory << "t,x,y,z,phi,theta,psi,u,v,w,p,q,r,thrust,rudder,stern,clearance_m\n";
   plan << "t,stage,x,y,z\n";
   constraints << CsvHeader(run_schema::kConstraintColumns);
+  solves << CsvHeader(run_schema::kSolveColumns);
   for (int i = 0; i <= static_cast<int>(kDuration * 20); ++i) {
     const double t = i / 20.0, x = 1.5 * t, y = 4.0 * std::sin(0.2 * t);
     const double psi = std::atan2(0.8 * std::cos(0.2 * t), 1.5);
@@ -78,15 +90,19 @@ fs::path WriteShowcaseRun() {
     const int nearest = std::min(3, static_cast<int>(x / 18.0));
     constraints << t << "," << nearest << ",ellipsoid," << 15.0 + 18.0 * nearest << ","
                 << (nearest % 2 ? 3.0 : -3.0) << ",6,3.8,2.8,2.8\n";
+    solves << t << "," << 2.0 + 0.5 * std::sin(t) << ",3,0,0\n";
   }
-  return dir;
 }
 
 struct Fixture {
   World world = ShowcaseWorld();
-  fs::path dir = WriteShowcaseRun();
-  RunRecord record = ReadRunRecord(dir);
+  fs::path dir = MakeUniqueTempDir();
+  RunRecord record = (WriteShowcaseRun(dir), ReadRunRecord(dir));
   SceneBuilder builder{world, record};
+  ~Fixture() {
+    std::error_code ignored;  // a failed clean-up must not turn the figures into a crash
+    fs::remove_all(dir, ignored);
+  }
 };
 
 Fixture& Shared() {
@@ -128,20 +144,29 @@ BENCHMARK(BM_DrawAndReadback)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-void BM_TopViewDraw(benchmark::State& state) {
+// Frames per second of each camera (draw + readback, no MSAA) on the default backend.
+const char* const kCameras[] = {"chase", "top", "orbit", "fixed"};
+
+void BM_CameraDraw(benchmark::State& state) {
   Fixture& f = Shared();
-  const auto context = CreateGlContext("osmesa");
+  const auto context = CreateGlContext("auto");
   GlDrawer drawer(*context, kWidth, kHeight, 0);
+  const CameraSettings camera{kCameras[state.range(0)], Vec3(-10, 8, -2), Vec3(40, 0, 6)};
   Image image;
   int frame = 0;
   for (auto _ : state) {
     const Scene scene = f.builder.Build(std::fmod(frame++ / kFps, kDuration));
-    drawer.Draw(scene, MakeCameraView({"top"}, scene, 4.0 / 3.0));
+    drawer.Draw(scene, MakeCameraView(camera, scene, 4.0 / 3.0));
     drawer.ReadPixels(&image);
   }
   state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::string(kCameras[state.range(0)]) + " on " + context->backend());
 }
-BENCHMARK(BM_TopViewDraw)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CameraDraw)
+    ->DenseRange(0, 3)
+    ->ArgName("camera")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_PngWrite(benchmark::State& state) {
   Fixture& f = Shared();
@@ -180,12 +205,11 @@ void BM_VideoEncode300Frames(benchmark::State& state) {
 }
 BENCHMARK(BM_VideoEncode300Frames)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The whole 60 s run at 30 fps through RenderRunDirectory (1801 frames). with_frames 0: video
-// only; 1: video + PNG frames.
+// The whole 60 s run at 30 fps through RenderRunDirectory (1801 frames) with video and plots.
+// with_frames 0: no PNG frames; 1: PNG frames too (the figure: <= 30 s on 2 cores).
 void BM_Render60sRun(benchmark::State& state) {
   Fixture& f = Shared();
   RenderOptions options;
-  options.plots = false;
   options.frames = state.range(0) == 1;
   options.backend = Backend(state, 1);
   RenderReport report;
@@ -198,6 +222,8 @@ void BM_Render60sRun(benchmark::State& state) {
   state.counters["readback_s"] = report.seconds_readback;
   state.counters["png_s"] = report.seconds_png;
   state.counters["encode_s"] = report.seconds_encode;
+  state.counters["plots_s"] = report.seconds_plots;
+  state.counters["plots"] = static_cast<double>(report.plots.size());
 }
 BENCHMARK(BM_Render60sRun)
     ->ArgsProduct({{0, 1}, {0, 1}})
