@@ -175,13 +175,14 @@ TriangleMesh Box(const Vec3& lo, const Vec3& hi) {
   return Loft(rings);
 }
 
-// A small freighter wreck: lofted hull (keel at z = 0, deck at z = -depth), a bridge block and
-// a funnel standing on the deck. 24 m long, 6 m beam.
-TriangleMesh Wreck() {
-  const double length = 24.0, beam = 6.0, depth = 3.2;
-  const int stations = 28, half_section = 9;
+// A freighter's lofted hull (keel at z = 0, deck at z = -depth, the deck closing each U
+// section), stations `first` .. `last` of `stations` from stern (0) to bow (`stations`), so a
+// part of it is a section of the same hull cut square, origin at the whole hull's midship keel.
+TriangleMesh LoftedHull(double length, double beam, double depth, int stations, int first,
+                        int last) {
+  const int half_section = 9;
   std::vector<std::vector<Vec3>> rings;
-  for (int s = 0; s <= stations; ++s) {
+  for (int s = first; s <= last; ++s) {
     const double u = static_cast<double>(s) / stations;  // 0 stern .. 1 bow
     const double x = (u - 0.5) * length;
     // Full midbody, fine bow, blunter stern; never quite zero so the caps stay non-degenerate.
@@ -199,10 +200,58 @@ TriangleMesh Wreck() {
     }
     rings.push_back(ring);  // the deck closes the ring from starboard back to port
   }
-  TriangleMesh m = Loft(rings);
-  Append(&m, Box(Vec3(-8.5, -2.0, -depth - 2.6), Vec3(-4.5, 2.0, -depth)));  // bridge
-  Append(&m, Box(Vec3(-3.5, -0.6, -depth - 3.4), Vec3(-2.3, 0.6, -depth)));  // funnel
+  return Loft(rings);
+}
+
+constexpr double kWreckLength = 24.0, kWreckBeam = 6.0, kWreckDepth = 3.2;
+constexpr int kWreckStations = 28;
+
+// The small freighter's bridge block and funnel on the after deck (x < 0).
+void AddSuperstructure(TriangleMesh* m) {
+  Append(m, Box(Vec3(-8.5, -2.0, -kWreckDepth - 2.6), Vec3(-4.5, 2.0, -kWreckDepth)));  // bridge
+  Append(m, Box(Vec3(-3.5, -0.6, -kWreckDepth - 3.4), Vec3(-2.3, 0.6, -kWreckDepth)));  // funnel
+}
+
+// A small freighter wreck: the lofted hull with bridge block and funnel. 24 m long, 6 m beam.
+TriangleMesh Wreck() {
+  TriangleMesh m =
+      LoftedHull(kWreckLength, kWreckBeam, kWreckDepth, kWreckStations, 0, kWreckStations);
+  AddSuperstructure(&m);
   return m;
+}
+
+// The same wreck broken at midship (x = 0): the stern half with the superstructure, or the bow
+// half, each closed square at the break.
+TriangleMesh WreckSection(bool stern) {
+  const int mid = kWreckStations / 2;
+  TriangleMesh m = LoftedHull(kWreckLength, kWreckBeam, kWreckDepth, kWreckStations,
+                              stern ? 0 : mid, stern ? mid : kWreckStations);
+  if (stern) AddSuperstructure(&m);
+  return m;
+}
+
+// A moored coaster: the freighter's hull form, 20 m x 5 m, 5 m from keel to deck (so
+// `position.z` = its draft floats it with the deck that far above the keel), no superstructure.
+TriangleMesh MooredHull() { return LoftedHull(20.0, 5.0, 5.0, 16, 0, 16); }
+
+// A quay wall block: 30 m along x, 3 m wide, 11 m from its foot (z = 0) to its top, each face
+// gridded into panels of at most 2.5 m so the MPC's ellipsoid pieces follow the faces.
+TriangleMesh Quay() {
+  const double length = 30.0, width = 3.0, height = 11.0, panel = 2.5;
+  auto divisions = [&](double span) { return static_cast<int>(std::ceil(span / panel)); };
+  const int nx = divisions(length), ny = divisions(width), nz = divisions(height);
+  std::vector<Vec3> perimeter;  // the y-z rectangle, gridded, in one direction round
+  for (int k = 0; k < ny; ++k) perimeter.emplace_back(0, -width / 2 + width * k / ny, 0);
+  for (int k = 0; k < nz; ++k) perimeter.emplace_back(0, width / 2, -height * k / nz);
+  for (int k = 0; k < ny; ++k) perimeter.emplace_back(0, width / 2 - width * k / ny, -height);
+  for (int k = 0; k < nz; ++k) perimeter.emplace_back(0, -width / 2, -height + height * k / nz);
+  std::vector<std::vector<Vec3>> rings;
+  for (int s = 0; s <= nx; ++s) {
+    std::vector<Vec3> ring = perimeter;
+    for (Vec3& v : ring) v.x() = -length / 2 + length * s / nx;
+    rings.push_back(ring);
+  }
+  return Loft(rings);
 }
 
 // Straight pipeline segment on the seabed along x: 20 m, 0.8 m diameter.
@@ -314,6 +363,13 @@ int main(int argc, char** argv) {
     WriteObj(Rock(23, Vec3(1.0, 1.0, 1.2)), out / "rock_b.obj", "boulder, ~2 x 2 x 2 m");
     WriteObj(Rock(37, Vec3(2.4, 1.5, 0.9)), out / "rock_c.obj", "flat boulder, ~4.8 x 3 x 1.5 m");
     WriteObj(Wreck(), out / "wreck.obj", "small freighter wreck, 24 m x 6 m, keel at z = 0");
+    WriteObj(WreckSection(true), out / "wreck_stern.obj",
+             "stern half of wreck.obj broken at midship (x = 0), with bridge and funnel");
+    WriteObj(WreckSection(false), out / "wreck_bow.obj",
+             "bow half of wreck.obj broken at midship (x = 0)");
+    WriteObj(MooredHull(), out / "moored_hull.obj",
+             "moored coaster hull, 20 m x 5 m, keel at z = 0, deck at z = -5");
+    WriteObj(Quay(), out / "quay.obj", "quay wall block, 30 m x 3 m x 11 m, foot at z = 0");
     WriteObj(Pipeline(), out / "pipeline.obj", "pipeline segment, 20 m x 0.8 m, along x");
     WriteObj(Terrain(), out / "terrain.obj", "seabed patch, 40 m x 40 m, bottom at z = 0");
     WriteObj(MakeMyringHullMesh(), out / "remus100_hull.obj",
