@@ -33,6 +33,12 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+constexpr int kEndHeadings = 64;         // headings tried for the route's end
+constexpr size_t kEndChecks = 4;         // motion checks per path state for the end
+constexpr int kShortcutPasses = 8;       // shortcutting passes,
+constexpr unsigned kShortcutSteps = 25;  // of this many attempts each
+constexpr int kSmoothingRounds = 3;      // B-spline vertex averaging rounds at most
+
 struct Pose {
   double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
 };
@@ -156,6 +162,46 @@ bool LegKeepsMargin(const std::function<double(const Pose&)>& clearance, const P
     if (done >= total) return true;
     done = std::min(total, done + (c - margin));
   }
+}
+
+// The goal takes any heading, but a search ends on one: the random heading of a sampled goal
+// state, which shortcuts keep (they never move the path's ends), so routes ran past the goal
+// and hooked back to arrive at it (seed 3 of pillar_wall: 7 m beyond it, 67 m for a 43 m
+// shortest path). This re-aims the end: from the earliest path state with a shorter valid
+// connection, straight to the end position at whichever of kEndHeadings headings makes the
+// connection shortest (the first kEndChecks of them that are shorter than the path, in that
+// order, motion-checked).
+void FreeEndHeading(const ob::SpaceInformationPtr& si, og::PathGeometric* path) {
+  std::vector<ob::State*>& states = path->getStates();
+  if (states.size() < 2) return;
+  std::vector<double> tail(states.size(), 0.0);  // path length from each state to the end
+  for (size_t i = states.size() - 1; i-- > 0;)
+    tail[i] = tail[i + 1] + si->distance(states[i], states[i + 1]);
+  const Pose end = Decode(states.back());
+  ob::State* candidate = si->allocState();
+  std::vector<std::pair<double, double>> options;  // (connection length, heading)
+  for (size_t i = 0; i + 1 < states.size(); ++i) {
+    options.clear();
+    for (int k = 0; k < kEndHeadings; ++k) {
+      Pose p = end;
+      p.yaw = -M_PI + 2.0 * M_PI * k / kEndHeadings;
+      Encode(p, candidate);
+      const double length = si->distance(states[i], candidate);
+      if (length < tail[i] - 1e-9) options.emplace_back(length, p.yaw);
+    }
+    std::sort(options.begin(), options.end());
+    for (size_t k = 0; k < options.size() && k < kEndChecks; ++k) {
+      Pose p = end;
+      p.yaw = options[k].second;
+      Encode(p, candidate);
+      if (!si->checkMotion(states[i], candidate)) continue;
+      for (size_t j = i + 1; j < states.size(); ++j) si->freeState(states[j]);
+      states.resize(i + 1);
+      states.push_back(candidate);
+      return;
+    }
+  }
+  si->freeState(candidate);
 }
 
 // The goal: any heading at the goal position (depth only in 3-D), within the goal tolerance.
@@ -356,9 +402,37 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
 
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
   og::PathSimplifier simplifier(si, pdef->getGoal());
-  simplifier.reduceVertices(path);
-  simplifier.shortcutPath(path);
-  simplifier.smoothBSpline(path, 3);
+  // RRT*'s path after a few hundred iterations on Dubins curves still winds and ends on a goal
+  // sample's random heading (FreeEndHeading). OMPL's simplifiers assume what Dubins curves lack:
+  // reduceVertices and smoothBSpline keep any valid change, though a direct Dubins connection
+  // can be a full turn longer than the states it replaces (no triangle inequality), and
+  // shortcutPath and smoothBSpline keep the pieces of a split segment unchecked, though the
+  // Dubins curve between a segment's start and an interpolated state on it need not be that
+  // segment's piece (pillar_wall, seed 3: a shortcut went through the wall, clearance -0.49 m).
+  // So every change is kept only when the whole path is shorter and every segment of it passes
+  // the motion check; shortcutting runs in kShortcutPasses passes so one bad pass costs little.
+  auto valid = [&si](const og::PathGeometric& p) {
+    for (size_t i = 0; i + 1 < p.getStateCount(); ++i) {
+      if (!si->checkMotion(p.getState(i), p.getState(i + 1))) return false;
+    }
+    return true;
+  };
+  auto keep_if_better = [&](const std::function<void(og::PathGeometric*)>& change) {
+    og::PathGeometric changed(path);
+    change(&changed);
+    if (!(changed.length() < path.length()) || !valid(changed)) return false;
+    path = changed;
+    return true;
+  };
+  keep_if_better([&](og::PathGeometric* p) { FreeEndHeading(si, p); });
+  keep_if_better([&](og::PathGeometric* p) { simplifier.reduceVertices(*p); });
+  for (int pass = 0; pass < kShortcutPasses; ++pass) {
+    keep_if_better([&](og::PathGeometric* p) { simplifier.shortcutPath(*p, kShortcutSteps); });
+  }
+  keep_if_better([&](og::PathGeometric* p) { FreeEndHeading(si, p); });
+  for (int round = 0; round < kSmoothingRounds; ++round) {
+    if (!keep_if_better([&](og::PathGeometric* p) { simplifier.smoothBSpline(*p, 1); })) break;
+  }
   const auto count_poses = static_cast<unsigned>(std::ceil(path.length() / kRouteSpacing)) + 1;
   path.interpolate(std::max(2u, count_poses));
 

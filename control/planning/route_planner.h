@@ -27,10 +27,13 @@
 // (PRM*'s asymptotically optimal roadmap with lazy edge checks): OMPL's PRM* checks for a
 // solution on a second thread, which makes the roadmap it stops with depend on timing.
 //
-// The solution is simplified (OMPL's vertex reduction and shortcutting, fixed step counts) and
-// smoothed (B-spline vertex averaging), every change validated as above, then sampled about
-// kRouteSpacing apart into a Route ending at the goal (when the leg from the path's end to the
-// goal passes the same motion check; else at the path's end, within the goal tolerance).
+// The solution is shortened (its end re-aimed at the heading with the shortest Dubins
+// connection, OMPL's vertex reduction and shortcutting with fixed step counts, B-spline vertex
+// averaging), each change kept only when the path gets shorter and every segment of it passes
+// the motion check above (OMPL's simplifiers assume a triangle inequality and sub-curves that
+// Dubins curves lack: docs/planning.md), then sampled about kRouteSpacing apart into a Route ending
+// at the goal (when the leg from the path's end to the goal passes the same motion check; else at
+// the path's end, within the goal tolerance).
 
 #include <memory>
 #include <string>

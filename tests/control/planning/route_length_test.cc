@@ -4,7 +4,7 @@
 // most 2.7 % longer than the straight segment they approximate), a move allowed when the hull,
 // heading along the move, keeps the clearance margin at both ends and halfway. It ignores the
 // turning radius and the start heading, so it can only be shorter than any route the vehicle
-// could follow.
+// could follow. Checked at three planner seeds on three worlds, with the route's own clearance.
 
 #include <gtest/gtest.h>
 
@@ -82,26 +82,39 @@ double GridShortestPath(const RoutePlanner& planner, const ObstacleStates& obsta
   return std::numeric_limits<double>::infinity();
 }
 
+World LoadPlanningWorld(const std::string& name, unsigned seed) {
+  return CompileWorld(
+      LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/worlds/planning/" + name + ".yaml",
+                    {"mission.planner.seed=" + std::to_string(seed)}));
+}
+
+// At the default seed and two others: the figure is the planner's, not one lucky seed's.
 TEST(RouteLength, WithinOnePointTwoOfTheGridShortestPath) {
-  for (const std::string name : {"pillar_wall", "u_barrier"}) {
-    SCOPED_TRACE(name);
-    const World world = CompileWorld(
-        LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/worlds/planning/" + name + ".yaml"));
-    const PlannerSpec& spec = world.spec.mission.planner;
-    const InitialStateSpec& initial = world.spec.vehicle.initial;
-    const Vec3 start(initial.x, initial.y, initial.z);
-    const Vec3 goal = world.spec.mission.goal->position;
-    const RoutePlanner planner(world, MeasureSteadyTurn(world.spec).radius, false);
-    const ObstacleStates obstacles = RoutePlanner::StaticObstacles(world);
-    const PlanOutcome out = planner.Plan(start, initial.psi, goal, obstacles);
-    ASSERT_TRUE(out.found) << out.reason;
-    const double reference = GridShortestPath(planner, obstacles, spec.clearance_margin, start,
-                                              goal, spec.bounds_margin);
-    std::cout << name << ": route " << out.route.length() << " m, grid shortest " << reference
-              << " m, ratio " << out.route.length() / reference << "\n";
-    // The barrier is in the way of the straight line: the reference detours too.
-    EXPECT_GT(reference, out.straight_line_m + 1.0);
-    EXPECT_LE(out.route.length(), 1.2 * reference);
+  for (const std::string name : {"pillar_wall", "u_barrier", "harbour"}) {
+    double reference = 0.0;  // the same for every seed: the scene and the margin are
+    for (const unsigned seed : {1u, 3u, 4u}) {
+      SCOPED_TRACE(name + " seed " + std::to_string(seed));
+      const World world = LoadPlanningWorld(name, seed);
+      const PlannerSpec& spec = world.spec.mission.planner;
+      const InitialStateSpec& initial = world.spec.vehicle.initial;
+      const Vec3 start(initial.x, initial.y, initial.z);
+      const Vec3 goal = world.spec.mission.goal->position;
+      const RoutePlanner planner(world, MeasureSteadyTurn(world.spec).radius, false);
+      const ObstacleStates obstacles = RoutePlanner::StaticObstacles(world);
+      const PlanOutcome out = planner.Plan(start, initial.psi, goal, obstacles);
+      ASSERT_TRUE(out.found) << out.reason;
+      EXPECT_GE(out.route_min_clearance_m, spec.clearance_margin);  // every pose of the route
+      if (reference == 0.0) {
+        reference = GridShortestPath(planner, obstacles, spec.clearance_margin, start, goal,
+                                     spec.bounds_margin);
+      }
+      std::cout << name << " seed " << seed << ": route " << out.route.length()
+                << " m, grid shortest " << reference << " m, ratio "
+                << out.route.length() / reference << ", " << out.planning_ms << " ms\n";
+      // The barrier is in the way of the straight line: the reference detours too.
+      EXPECT_GT(reference, out.straight_line_m + 1.0);
+      EXPECT_LE(out.route.length(), 1.2 * reference);
+    }
   }
 }
 
