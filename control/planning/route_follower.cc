@@ -14,6 +14,8 @@ double DubinsRadius(const WorldSpec& spec, double yaw_rate_bound) {
   return std::max(turn.radius, turn.speed / yaw_rate_bound);
 }
 
+constexpr double kSweepSpacing = 0.25;  // m between the poses of a blocking obstacle planned around
+
 std::string Stamp(double t) { return "t=" + FormatDouble(t) + ": planner: "; }
 
 }  // namespace
@@ -76,9 +78,20 @@ void RouteFollower::Update(const ControlRequest& request, double yaw, ControlRes
   if (request.obstacles != nullptr && steps_ % rule.every == 0) {
     const int blocking = BlockingObstacle(*request.obstacles);
     if (blocking >= 0) {
+      // The obstacle frozen where it is and where it will be while the vehicle covers the
+      // route ahead (at the pace guidance assumes): frozen at its current pose only, a tight
+      // route past its front let it drift into the hull (tests/control/planning/replan_test).
+      const double horizon = rule.ahead / std::max(request.measured.nu[kU], 0.5);
       ObstacleStates around = static_obstacles_;
       for (const ObstacleState& o : *request.obstacles) {
-        if (o.id == blocking) around.push_back(o);
+        if (o.id != blocking) continue;
+        const double sweep = o.motion_velocity.norm() * horizon;
+        const int copies = static_cast<int>(std::ceil(sweep / kSweepSpacing));
+        for (int k = 0; k <= copies; ++k) {
+          ObstacleState at = o;
+          if (copies > 0) at.position += o.motion_velocity * (horizon * k / copies);
+          around.push_back(at);
+        }
       }
       Replan(request, yaw, "obstacles[" + std::to_string(blocking) + "] blocks the route ahead",
              around, result);

@@ -6,7 +6,8 @@
 //  - drift: the measured CB is more than `off_route` m from the route near the progress point;
 //  - blocked: every `every` control steps, a moving obstacle's hull clearance to some route
 //    pose within `ahead` m beyond the progress point is below the clearance margin; the replan
-//    then plans around it frozen at its current pose (the MPC keeps avoiding it as it moves).
+//    then plans around it frozen at its current pose and at its poses along its velocity for
+//    the time the vehicle takes to cover `ahead` (the MPC keeps avoiding it as it moves).
 // A replan that finds no route keeps the old one (logged and counted); the first plan finding
 // none aborts the mission with the planner's reason.
 //
