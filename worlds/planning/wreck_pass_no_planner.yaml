@@ -3,5 +3,7 @@
 # constraint), the vehicle grounds on the seabed at the wreck's foot (x = 17, t = 14.4 s): the
 # collision this twin expects.
 include: wreck_pass.base.yaml
+# 20 s: the collision is at t = 14.4 s; the rest of the run only costs CI time.
+mission: {duration: 20}
 expect:
   min_collisions: 1
