@@ -228,6 +228,7 @@ struct CylinderObstacle {
 struct MeshObstacle {
   Mat3 rotation;  // mesh frame -> NED
   Vec3 bound_center_local;
+  Vec3 bound_half_extents;  // the mesh-frame bounding box around bound_center_local
   std::shared_ptr<MeshGeometry> geometry;
 };
 
@@ -362,7 +363,17 @@ struct HullClearance::Impl {
              c->radii.maxCoeff() - radius;
     }
     // Ellipsoids and meshes: the bounding sphere (an ellipsoid's is its largest semi-axis).
-    return SegmentPointDistance(axis.a, axis.b, BoundCenter(o, st)) - o.bound_radius - radius;
+    const double sphere =
+        SegmentPointDistance(axis.a, axis.b, BoundCenter(o, st)) - o.bound_radius - radius;
+    const auto* m = std::get_if<MeshObstacle>(&o.shape);
+    if (m == nullptr) return sphere;
+    // A long or flat mesh (a quay wall, terrain) sits far inside its sphere: its bounding box
+    // bounds tighter. Every axis point is within half the axis' length of its midpoint, so the
+    // box's distance to the midpoint less that half bounds the axis' distance to it from below.
+    const Vec3 mid =
+        m->rotation.transpose() * (0.5 * (axis.a + axis.b) - st.position) - m->bound_center_local;
+    const double box = (mid.cwiseAbs() - m->bound_half_extents).cwiseMax(0.0).norm();
+    return std::max(sphere, box - 0.5 * (axis.b - axis.a).norm() - radius);
   }
 
   // The broad phase of Measure and BoundedClearance: the seabed, then the obstacles by
@@ -435,7 +446,8 @@ HullClearance::HullClearance(const World& world) : impl_(std::make_unique<Impl>(
         lo = lo.cwiseMin(v);
         hi = hi.cwiseMax(v);
       }
-      MeshObstacle mo{RotationFromEuler(m.orientation), 0.5 * (lo + hi), BuildMeshGeometry(mesh)};
+      MeshObstacle mo{RotationFromEuler(m.orientation), 0.5 * (lo + hi), 0.5 * (hi - lo),
+                      BuildMeshGeometry(mesh)};
       for (const Vec3& v : mesh->vertices)
         o.bound_radius = std::max(o.bound_radius, (v - mo.bound_center_local).norm());
       o.shape = std::move(mo);

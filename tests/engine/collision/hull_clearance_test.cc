@@ -414,6 +414,15 @@ TEST(ClearanceTest, BroadPhaseEqualsMinimumOverAllObstacles) {
       const ClearanceSample got = monitor.Measure(s, states);
       EXPECT_EQ(got.clearance, brute.clearance);
       EXPECT_EQ(got.obstacle, brute.obstacle);
+      // The planner's query: a lower bound, exact where the clearance is below what it needs.
+      for (const double needed : {0.5, 2.0, 8.0}) {
+        const double bounded = monitor.BoundedClearance(s, states, needed);
+        EXPECT_LE(bounded, brute.clearance);
+        if (brute.clearance < needed)
+          EXPECT_EQ(bounded, brute.clearance);
+        else
+          EXPECT_GE(bounded, needed);
+      }
     }
   }
 }
