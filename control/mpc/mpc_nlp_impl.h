@@ -13,21 +13,28 @@
 
 namespace auvsim {
 
-// Normalized ellipse/ellipsoid value for a hull ball centred `offset` along body x.
+// Normalized ellipse/ellipsoid value for a hull ball centred `offset` along body x, in the
+// obstacle's axes (identity axes give exactly the axis-aligned value: the zero terms add -0).
 template <class S>
 S ObstacleValue(const S pose[5], double offset, const StageObstacle& o) {
   using std::cos;
   using std::sin;
   const S ct = cos(pose[3]), st = sin(pose[3]);
   const S cp = cos(pose[4]), sp = sin(pose[4]);
-  const S dx = (pose[0] + offset * cp * ct - o.center.x()) / o.radii.x();
-  const S dy = (pose[1] + offset * sp * ct - o.center.y()) / o.radii.y();
-  S h = dx * dx + dy * dy - 1.0;
-  if (!o.planar) {
-    const S dz = (pose[2] - offset * st - o.center.z()) / o.radii.z();
-    h = h + dz * dz;
+  const S px = pose[0] + offset * cp * ct - o.center.x();
+  const S py = pose[1] + offset * sp * ct - o.center.y();
+  const Mat3& a = o.axes;
+  if (o.planar) {
+    const S dx = (a(0, 0) * px + a(1, 0) * py) / o.radii.x();
+    const S dy = (a(0, 1) * px + a(1, 1) * py) / o.radii.y();
+    return dx * dx + dy * dy - 1.0;
   }
-  return h;
+  const S pz = pose[2] - offset * st - o.center.z();
+  const S dx = (a(0, 0) * px + a(1, 0) * py + a(2, 0) * pz) / o.radii.x();
+  const S dy = (a(0, 1) * px + a(1, 1) * py + a(2, 1) * pz) / o.radii.y();
+  const S dz = (a(0, 2) * px + a(1, 2) * py + a(2, 2) * pz) / o.radii.z();
+  const S h = dx * dx + dy * dy - 1.0;
+  return h + dz * dz;
 }
 
 template <class Model>

@@ -23,12 +23,14 @@ struct MpcConfig {
 };
 
 // One obstacle constraint at one stage, already inflated for the hull ball and the margin:
-// sum_i ((p_i - center_i) / radii_i)^2 >= 1 over x, y (planar) or x, y, z.
+// sum_i (q_i / radii_i)^2 >= 1 with q = axes^T (p - center), over x, y (planar) or x, y, z.
+// `axes` holds the semi-axis directions (NED) as columns; a planar constraint's turn about z only.
 struct StageObstacle {
   bool enabled = false;
   bool planar = true;
   Vec3 center = Vec3::Zero();
   Vec3 radii = Vec3::Ones();
+  Mat3 axes = Mat3::Identity();
 };
 
 struct MpcParameters {

@@ -134,17 +134,19 @@ void ObstacleConstraints::Fill(const ControlRequest& request, const std::vector<
     if (mesh_trigger[id] == -2) mesh_trigger[id] = trigger_stage_of(id);
     // Distinct from every world obstacle id so a slot's warm start follows the same piece.
     par->slot_ids[j] = static_cast<int>(obstacles_.size()) + piece.piece;
+    const Vec3& radii = planar_model_ ? piece.planar_radii : piece.radii;
     for (int k = 0; k <= p; ++k) {
       StageObstacle& so = par->obstacles[k][j];
       so.enabled = true;
       so.planar = planar_model_;
-      so.radii = piece.radii.array() + growth[k];
+      so.radii = radii.array() + growth[k];
+      so.axes = planar_model_ ? piece.planar_axes : piece.axes;
       so.center = predicted_center(id, mesh_trigger[id], k) + piece.offset;
     }
     ActiveConstraint ac;
     ac.obstacle = id;
     ac.center = pieces[n].center;
-    ac.radii = piece.radii;
+    ac.radii = radii;
     active->push_back(ac);
   }
 }

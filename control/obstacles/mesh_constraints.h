@@ -1,14 +1,12 @@
 #pragma once
-// Mesh obstacles as the MPC's axis-aligned ellipsoid constraints.
+// Mesh obstacles as the MPC's oriented ellipsoid constraints.
 //
-// Each mesh is decomposed once (DecomposeMesh) into oriented pieces; the MPC's constraint is
-// axis-aligned, and mesh motion is a pure translation, so each piece is turned once into an
-// axis-aligned ellipsoid in NED relative to the mesh position and grown by the hull-ball radius
-// plus the margin (InflateEllipsoid, sound Minkowski bound). Two axis-aligned enclosures of the
-// piece's NED vertices are tried and the smaller kept: AxisAlignedEnclosure of the oriented
-// piece, and the ellipsoid through the corners of the vertices' bounding box; either is then
-// shrunk about its centre until the farthest vertex lies on it (the piece's triangles stay
-// inside by convexity). Per control step only a translation and a selection remain.
+// Each mesh is decomposed once (DecomposeMesh) into oriented pieces (MVEEs); mesh motion is a
+// pure translation, so each piece is turned once into NED relative to the mesh position and
+// grown by the hull-ball radius plus the margin in its own axes (InflateEllipsoid, a sound
+// Minkowski bound, rotation invariant). The planar (constant-depth) constraint is the shadow of
+// the inflated piece on the horizontal plane, an ellipse turned about z that contains its cross
+// section at every depth. Per control step only a translation and a selection remain.
 
 #include <vector>
 
@@ -17,13 +15,20 @@
 
 namespace auvsim {
 
-// One inflated, axis-aligned constraint ellipsoid of a mesh obstacle.
+// One inflated, oriented constraint ellipsoid of a mesh obstacle.
 struct MeshConstraintPiece {
-  int obstacle = 0;            // index in WorldSpec::obstacles
-  int piece = 0;               // unique over all meshes of the world (for warm starts)
-  Vec3 offset = Vec3::Zero();  // centre relative to the mesh position (NED)
-  Vec3 radii = Vec3::Ones();   // inflated semi-axes (NED axes)
-  double enclosure_ratio = 1;  // volume of the axis-aligned piece / the oriented piece
+  int obstacle = 0;                     // index in WorldSpec::obstacles
+  int piece = 0;                        // unique over all meshes of the world (for warm starts)
+  Vec3 offset = Vec3::Zero();           // centre relative to the mesh position (NED)
+  Mat3 axes = Mat3::Identity();         // semi-axis directions (NED) as columns
+  Vec3 radii = Vec3::Ones();            // inflated semi-axes along `axes`
+  Mat3 planar_axes = Mat3::Identity();  // the shadow's semi-axis directions (a turn about z)
+  Vec3 planar_radii = Vec3::Ones();     // the shadow's semi-axes; z: the vertical half extent
+
+  // Normalized level (sum of squares, <= 1 inside) of the inflated piece centred at `center`.
+  double Level(const Vec3& center, const Vec3& p) const {
+    return (axes.transpose() * (p - center)).cwiseQuotient(radii).squaredNorm();
+  }
 };
 
 // A selected piece at the mesh's current position.
@@ -44,8 +49,9 @@ class MeshConstraintSet {
   // The pieces whose inflated ellipsoid may come within `range` of `path` (a lower bound of the
   // distance: PiecesNearPath's bounding-sphere gap, tightened by the level-set gap), nearest first,
   // at most `max_pieces`. `mesh_positions[i]` is the current position of world obstacle i (only
-  // mesh entries are read). With `depth_band`, only pieces whose inflated vertical extent contains
-  // path[0].z() (for the constant-depth horizontal model, whose constraint is planar).
+  // mesh entries are read). With `depth_band`, only pieces whose inflated vertical extent
+  // (planar_radii.z()) contains path[0].z() (for the constant-depth horizontal model, whose
+  // constraint is planar).
   std::vector<PlacedMeshPiece> Select(const std::vector<Vec3>& mesh_positions,
                                       const std::vector<Vec3>& path, double range, int max_pieces,
                                       bool depth_band) const;

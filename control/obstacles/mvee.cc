@@ -165,13 +165,4 @@ EllipsoidPiece MinimumVolumeEnclosingEllipsoid(const std::vector<Vec3>& input,
   return e;
 }
 
-EllipsoidPiece AxisAlignedEnclosure(const EllipsoidPiece& e) {
-  const Mat3 sigma =
-      e.rotation * e.radii.cwiseProduct(e.radii).asDiagonal() * e.rotation.transpose();
-  EllipsoidPiece out;
-  out.center = e.center;
-  out.radii = (3.0 * sigma.diagonal()).cwiseSqrt();
-  return out;
-}
-
 }  // namespace auvsim

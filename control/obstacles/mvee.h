@@ -46,9 +46,4 @@ struct MveeOptions {
 EllipsoidPiece MinimumVolumeEnclosingEllipsoid(const std::vector<Vec3>& points,
                                                const MveeOptions& options = {});
 
-// Conservative axis-aligned ellipsoid containing `e`: semi-axes sqrt(3 * Sigma_ii) with
-// Sigma = R diag(radii^2) R^T (Sigma <= 3 diag(Sigma) for any PSD Sigma; the factor 3 is the
-// volume-optimal equal weighting). For consumers limited to axis-aligned constraints.
-EllipsoidPiece AxisAlignedEnclosure(const EllipsoidPiece& e);
-
 }  // namespace auvsim

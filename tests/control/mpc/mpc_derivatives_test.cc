@@ -1,5 +1,5 @@
 // Exact derivatives of the MPC NLP (gradient, constraint Jacobian, Lagrangian Hessian) against
-// central finite differences, for every prediction model, with obstacle constraints, the
+// central finite differences, for every prediction model, with oriented obstacle constraints, the
 // discrete-time CBF coupling (gamma < 1) and random multipliers; and for the GP-MPC models
 // (nominal + GP mean), where the tracking model's acceleration inputs join the Hessian.
 // Tolerance: |exact - fd| <= 1e-4 * (1 + |exact|) with step 1e-6 (the FD truncation error of
@@ -20,6 +20,7 @@
 #include "control/models/three_d_model.h"
 #include "control/models/tracking_model.h"
 #include "control/mpc/mpc_nlp_impl.h"
+#include "engine/geometry/pose.h"
 #include "engine/spec/world_spec.h"
 
 namespace auvsim {
@@ -58,9 +59,14 @@ MpcParameters MakeParameters(const MpcConfig& c, std::mt19937* rng, bool planar_
     p.x_ref.push_back(r);
   }
   p.obstacles.assign(c.horizon + 1, std::vector<StageObstacle>(c.obstacle_slots));
+  // Oriented obstacles (mesh pieces): a planar one turns about z only.
+  const Mat3 turned = RotationFromEuler(Vec3(0.0, 0.0, 0.6));
+  const Mat3 tilted = planar_only ? RotationFromEuler(Vec3(0.0, 0.0, -0.9))
+                                  : RotationFromEuler(Vec3(0.3, -0.4, 1.1));
   for (int k = 0; k <= c.horizon; ++k) {
-    p.obstacles[k][0] = {true, true, Vec3(1.0 + 0.1 * k, 0.5, 0.0), Vec3(1.5, 0.8, 1.0)};
-    p.obstacles[k][1] = {true, planar_only, Vec3(-0.5, 1.0 - 0.05 * k, 0.3), Vec3(0.9, 1.3, 0.7)};
+    p.obstacles[k][0] = {true, true, Vec3(1.0 + 0.1 * k, 0.5, 0.0), Vec3(1.5, 0.8, 1.0), turned};
+    p.obstacles[k][1] = {true, planar_only, Vec3(-0.5, 1.0 - 0.05 * k, 0.3), Vec3(0.9, 1.3, 0.7),
+                         tilted};
   }
   p.slot_ids = {0, 1};
   return p;

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
+#include "control/mpc/mpc_nlp_impl.h"
+#include "engine/geometry/pose.h"
 #include "engine/spec/load_world.h"
 #include "engine/world/world.h"
 
@@ -122,6 +125,36 @@ TEST(ObstacleConstraints, MovingObstacleIsPredictedWithItsVelocity) {
     EXPECT_EQ(f.par.obstacles[k][0].center, Vec3(18, 1, 0) + Vec3(-1, 0, 0) * (k * period));
   }
   EXPECT_EQ(f.active[0].center, Vec3(18, 1, 0));
+}
+
+// Mesh pieces reach the solvers' constraint function (ObstacleValue) oriented: every vertex of a
+// turned and tilted rock lies inside some constrained piece, in the 3-D model (oriented
+// ellipsoids) and in the horizontal one (their shadows).
+TEST(ObstacleConstraints, MeshPiecesEnterTheStageConstraintOriented) {
+  const std::string rock = "  - mesh: {file: " + std::string(AUVSIM_SOURCE_DIR) +
+                           "/assets/rock_a.obj, position: [3, 0, 0], orientation: [0.3, -0.2, 0.9],"
+                           " scale: [2.5, 1, 1.2]}\n";
+  for (const std::string model : {"3d", "horizontal"}) {
+    const World world = Compile(rock, model);
+    const Filled f = Fill(world, VehicleState{}, std::vector<Vec3>(kHorizon + 1, Vec3::Zero()));
+    const MeshSpec& spec = std::get<MeshSpec>(world.spec.obstacles[0]);
+    int constrained = 0;
+    for (const StageObstacle& so : f.par.obstacles[0]) constrained += so.enabled;
+    ASSERT_GT(constrained, 0) << model;
+    bool turned = false;
+    for (const Vec3& v : world.meshes[0]->vertices) {
+      const Vec3 p = RotationFromEuler(spec.orientation) * v + spec.position;
+      const double pose[5] = {p.x(), p.y(), p.z(), 0.0, 0.0};
+      double best = kInf;
+      for (const StageObstacle& so : f.par.obstacles[0]) {
+        if (!so.enabled) continue;
+        best = std::min(best, ObstacleValue(pose, 0.0, so));
+        turned = turned || !so.axes.isIdentity(1e-6);
+      }
+      ASSERT_LE(best, 1e-9) << model << ": vertex " << v.transpose() << " outside every piece";
+    }
+    EXPECT_TRUE(turned) << model;
+  }
 }
 
 }  // namespace

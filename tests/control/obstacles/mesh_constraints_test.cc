@@ -1,6 +1,7 @@
-// Mesh obstacles as MPC constraints: the inflated axis-aligned pieces contain every mesh vertex
-// grown by the hull-ball radius plus margin (soundness, level <= 1 + 1e-9), selection respects
-// range, cap, order and the depth band, and a closed loop past a rock keeps the real hull off it.
+// Mesh obstacles as MPC constraints: the inflated oriented pieces, and their horizontal shadows
+// (the planar constraint), contain every mesh vertex grown by the hull-ball radius plus margin
+// (soundness, level <= 1 + 1e-9), selection respects range, cap, order and the depth band, and a
+// closed loop past a rock keeps the real hull off it.
 
 #include <gtest/gtest.h>
 
@@ -28,8 +29,12 @@ World MeshWorld(const std::string& obstacles) {
   return CompileWorld(LoadWorldString("obstacles:\n" + obstacles, "mesh_constraints_test"));
 }
 
-double Level(const PlacedMeshPiece& p, const Vec3& x) {
-  return (x - p.center).cwiseQuotient(p.piece->radii).squaredNorm();
+double Level(const PlacedMeshPiece& p, const Vec3& x) { return p.piece->Level(p.center, x); }
+
+// The level of x's horizontal position in the piece's planar constraint (its shadow).
+double PlanarLevel(const PlacedMeshPiece& p, const Vec3& x) {
+  const Vec3 q = p.piece->planar_axes.transpose() * (x - p.center);
+  return q.head<2>().cwiseQuotient(p.piece->planar_radii.head<2>()).squaredNorm();
 }
 
 // Unit directions: the 26 of the 3 x 3 x 3 grid (axes, face and space diagonals).
@@ -86,9 +91,13 @@ TEST(MeshConstraintsTest, InflatedPiecesContainEveryVertexGrownByTheHullBall) {
     for (const Vec3& v : world.meshes[i]->vertices) {
       const Vec3 ned = rotation * v + spec.position;
       for (const Vec3& d : directions) {
-        double best = kInf;
-        for (const PlacedMeshPiece& p : pieces) best = std::min(best, Level(p, ned + grow * d));
+        double best = kInf, best_planar = kInf;
+        for (const PlacedMeshPiece& p : pieces) {
+          best = std::min(best, Level(p, ned + grow * d));
+          best_planar = std::min(best_planar, PlanarLevel(p, ned + grow * d));
+        }
         ASSERT_LE(best, 1.0 + 1e-9) << "obstacle " << i << " vertex " << v.transpose();
+        ASSERT_LE(best_planar, 1.0 + 1e-9) << "obstacle " << i << " vertex " << v.transpose();
       }
     }
   }
@@ -115,7 +124,7 @@ TEST(MeshConstraintsTest, SelectionHonoursRangeCapOrderAndDepthBand) {
   EXPECT_TRUE(set.Select(positions, {Vec3(0, 0, -40)}, 1.0, 10, false).empty());
   // Depth band: a horizontal-model path at 3 m depth is above every inflated piece.
   for (const auto& p : set.Select(positions, path, 100.0, 100, true))
-    EXPECT_LE(std::abs(path[0].z() - p.center.z()), p.piece->radii.z());
+    EXPECT_LE(std::abs(path[0].z() - p.center.z()), p.piece->planar_radii.z());
   EXPECT_TRUE(set.Select(positions, {Vec3(0, 0, 3)}, 100.0, 100, true).empty());
 }
 

@@ -107,15 +107,5 @@ TEST(MveeTest, ConvexHullVolumeOfCube) {
   EXPECT_EQ(hull.vertices.size(), 8u);
 }
 
-TEST(MveeTest, AxisAlignedEnclosureContainsTheRotatedEllipsoid) {
-  EllipsoidPiece e;
-  e.center = Vec3(1, 2, 3);
-  e.radii = Vec3(3, 1, 0.5);
-  e.rotation = Eigen::AngleAxisd(0.6, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  const EllipsoidPiece box = AxisAlignedEnclosure(e);
-  for (const Vec3& p : EllipsoidSurface(e.center, e.rotation, e.radii, 60))
-    EXPECT_LE(box.Level(p), 1.0 + 1e-9);
-}
-
 }  // namespace
 }  // namespace auvsim
