@@ -157,9 +157,8 @@ void BM_MeshPiecesPerControlStep(benchmark::State& state) {
 BENCHMARK(BM_MeshPiecesPerControlStep)->Unit(benchmark::kMicrosecond);
 
 // What the MPC does per control step for mesh obstacles (MeshConstraintSet::Select: translate
-// the cached inflated axis-aligned pieces, pick the nearest to the 11-stage plan, cap 4) in
-// scenes 1-3. Counters: the pieces cached and the axis-aligned enclosure's volume over the
-// oriented piece's, before and after the hull inflation (median and max over the pieces).
+// the cached inflated oriented pieces, pick the nearest to the 11-stage plan, cap 4) in scenes
+// 1-3. Counter: the pieces cached.
 void BM_MeshConstraintsPerControlStep(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0));
   const Scene scene = MakeScene(which);
@@ -177,31 +176,7 @@ void BM_MeshConstraintsPerControlStep(benchmark::State& state) {
     t = std::fmod(t + 0.137, 40.0);
   }
   benchmark::DoNotOptimize(sink);
-  // Conservatism of the axis-aligned choice (oriented inflation: the same Minkowski bound).
-  std::vector<double> raw, inflated;
-  for (size_t i = 0; i < scene.world.meshes.size(); ++i) {
-    if (!scene.world.meshes[i]) continue;
-    const MeshEllipsoids oriented = DecomposeMesh(*scene.world.meshes[i]);
-    for (const EllipsoidPiece& e : oriented.pieces) {
-      const Eigen::VectorXd r = InflateEllipsoid(Eigen::VectorXd(e.radii), grow);
-      inflated.push_back(r.prod());
-    }
-  }
-  size_t n = 0;
-  for (const MeshConstraintPiece& p : set.pieces()) {
-    raw.push_back(p.enclosure_ratio);
-    if (n < inflated.size()) inflated[n] = p.radii.prod() / inflated[n];
-    ++n;
-  }
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
   state.counters["pieces"] = static_cast<double>(set.pieces().size());
-  state.counters["aa_ratio_median"] = median(raw);
-  state.counters["aa_ratio_max"] = *std::max_element(raw.begin(), raw.end());
-  state.counters["aa_inflated_ratio_median"] = median(inflated);
-  state.counters["aa_inflated_ratio_max"] = *std::max_element(inflated.begin(), inflated.end());
   state.SetLabel(kSceneNames[which]);
 }
 BENCHMARK(BM_MeshConstraintsPerControlStep)->DenseRange(1, 3)->Unit(benchmark::kMicrosecond);
