@@ -16,8 +16,9 @@ scripts/build.sh
 ctest --preset release -j"$jobs"
 
 echo "== ASan + UBSan build and unit tests"
-# The asan preset keeps -O2 but only line tables (-g1): sanitizer reports still name file:line,
-# and the build is about a fifth faster than with full debug information.
+# The asan preset builds at -O1 with line tables only (-g1): sanitizer reports still name
+# file:line, and instrumented -O2 took 2.3x the compile time (185 vs 79 s of CPU for
+# control/mpc/mpc_controller.cc), the largest share of CI's wall time.
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
