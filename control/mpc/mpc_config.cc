@@ -1,6 +1,7 @@
 #include "control/mpc/mpc_config.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/common/assert.h"
 
@@ -41,6 +42,15 @@ MpcConfig MpcConfigFromSpec(const WorldSpec& spec, const ObstacleLayout& obstacl
   config.input_max = umax;
   config.cbf_gamma = mpc.cbf_gamma;
   config.slack_penalty = mpc.slack_penalty;
+  config.soft_state_bounds = mpc.state_bounds.kind == "soft";
+  config.state_bound_penalty = mpc.state_bounds.penalty;
+  if (std::isfinite(spec.environment.seabed_depth)) {
+    const HullSpec& hull = spec.vehicle.hull;
+    const double radius = 0.5 * hull.diameter;
+    const double half_axis = std::max(0.0, 0.5 * hull.length - radius);
+    config.seabed_max_z = spec.environment.seabed_depth - radius - mpc.safety_margin;
+    config.hull_axis_ends = {hull.center_offset - half_axis, hull.center_offset + half_axis};
+  }
   config.obstacle_slots = obstacles.slots;
   config.ball_offsets = obstacles.ball_offsets;
   return config;

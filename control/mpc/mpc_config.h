@@ -1,8 +1,9 @@
 #pragma once
 // The MPC problem's fixed configuration from the world spec: horizon, weights, state bounds
-// (empty = unconstrained), input bounds (the model's inputs that are actuator commands are also
-// held inside the actuator limits) and the obstacle constraint layout. The spec was validated
-// by the loader (sizes match the prediction model); this only translates.
+// (empty = unconstrained; hard or soft), input bounds (the model's inputs that are actuator
+// commands are also held inside the actuator limits), the obstacle constraint layout and the
+// seabed half-space (the hull's axis ends, kept hull radius + safety margin above a seabed). The
+// spec was validated by the loader (sizes match the prediction model); this only translates.
 
 #include <vector>
 

@@ -1,6 +1,7 @@
 #include "control/mpc/mpc_controller.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <sstream>
 
@@ -36,6 +37,7 @@ class MpcController final : public Controller {
   void FillObstacles(const ControlRequest& request, MpcParameters* par,
                      std::vector<ActiveConstraint>* active);
   void AddProfile(const SolveOutcome& out);
+  void AddStateSlack(const StateSlack& slack);
 
   const PredictionModelInfo& model_;
   MpcExtension extension_;
@@ -51,6 +53,9 @@ class MpcController final : public Controller {
   std::optional<double> yaw_;     // measured yaw, unwrapped continuously across +-pi
   SolveStatistics stats_;
   double max_slack_ = 0.0;
+  // Soft state rows: the largest slack applied, and how many applied plans use any.
+  StateSlack max_state_slack_;
+  int bound_slack_solves_ = 0, seabed_slack_solves_ = 0;
   int inexact_ = 0;  // solves stopped by max_iter/max_cpu_time at a feasible iterate
   // Profile sums over all solves (metrics group "mpc_profile", per-solve means).
   CallbackTimes callback_sum_;
@@ -117,6 +122,15 @@ void MpcController::AddProfile(const SolveOutcome& out) {
   wall_sum_ms_ += out.wall_ms;
 }
 
+void MpcController::AddStateSlack(const StateSlack& slack) {
+  // Below the interior-point solvers' tolerance a slack is a converged zero.
+  constexpr double kUsed = 1e-6;
+  bound_slack_solves_ += slack.bounds > kUsed;
+  seabed_slack_solves_ += slack.seabed > kUsed;
+  max_state_slack_.bounds = std::max(max_state_slack_.bounds, slack.bounds);
+  max_state_slack_.seabed = std::max(max_state_slack_.seabed, slack.seabed);
+}
+
 ControlResult MpcController::Compute(const ControlRequest& request) {
   const VehicleState& s = request.measured;
   MpcParameters par;
@@ -168,6 +182,7 @@ ControlResult MpcController::Compute(const ControlRequest& request) {
       steps_since_solution_ = 0;
       input = solver_->nlp().SolutionInput(0);
       max_slack_ = std::max(max_slack_, solver_->nlp().MaxSlack());
+      AddStateSlack(solver_->nlp().MaxStateSlack());
     } else {
       std::ostringstream msg;
       msg << "t=" << request.t << ": mpc solve failed (" << out.status << ", " << out.iterations
@@ -217,6 +232,14 @@ void MpcController::ReportMetrics(
   m["iterations_median"] = stats_.IterationsMedian();
   m["max_slack"] = max_slack_;
   m["inexact"] = inexact_;
+  if (config_.soft_state_bounds) {
+    m["max_bound_slack"] = max_state_slack_.bounds;
+    m["bound_slack_solves"] = bound_slack_solves_;
+  }
+  if (std::isfinite(config_.seabed_max_z) && position_.size() > 2) {
+    m["max_seabed_slack_m"] = max_state_slack_.seabed;
+    m["seabed_slack_solves"] = seabed_slack_solves_;
+  }
   if (extension_.obstacle_growth) m["tightening_max_m"] = max_tightening_;
   guidance_.ReportMetrics(metrics);
   // Where a solve's wall time goes, mean ms per solve: our callbacks, MUMPS, Ipopt itself.

@@ -1,10 +1,14 @@
 #pragma once
 // The MPC optimal-control problem as an Ipopt TNLP, multiple shooting:
-//   variables  z = [x_0 u_0 x_1 u_1 ... x_{p-1} u_{p-1} x_p s]   (x_0 fixed by its bounds)
+//   variables  z = [x_0 u_0 x_1 u_1 ... x_{p-1} u_{p-1} x_p s s_x]   (x_0 fixed by its bounds;
+//              s obstacle slacks, s_x slacks of the soft state rows)
 //   minimize   sum_{k=1..p} (x_k - r_k)' Q (x_k - r_k) + sum_{k=0..p-1} u_k' R u_k
 //              + (u_k - u_{k-1})' S (u_k - u_{k-1}) + rho sum (s + s^2)          (eq. 46)
+//              + sum rho_x (s_x + s_x^2)
 //   subject to x_{k+1} = f(x_k, u_k)                                           (eq. 24, 38)
 //              state and input bounds                                          (eq. 43)
+//              (state bounds hard, or soft rows c(x) + s_x >= 0 as the seabed half-space:
+//              soft_state_rows.h)
 //              h(x_k) - (1 - gamma) h(x_{k-1}) + s >= 0, s >= 0 per stage, obstacle slot and
 //              hull ball (eq. 44-45 for gamma = 1; a discrete-time CBF for gamma < 1)
 // Exact first and second derivatives from forward jets (control/models/jet.h): the dynamics
@@ -58,6 +62,12 @@ class ScopedCallbackTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
+// The largest slack of the soft state rows (control/mpc/soft_state_rows.h) over a plan.
+struct StateSlack {
+  double bounds = 0.0;  // soft state bounds (state units)
+  double seabed = 0.0;  // seabed half-space (m)
+};
+
 // One Gauss-Newton SQP step on the multiple-shooting problem (see MpcNlpBase::SqpStep).
 struct SqpStepOutcome {
   bool ok = false;
@@ -86,7 +96,8 @@ class MpcNlpBase : public Ipopt::TNLP {
   // The last successful solution's input / state at stage k (clamped to the horizon).
   virtual Eigen::VectorXd SolutionInput(int k) const = 0;
   virtual Eigen::VectorXd SolutionState(int k) const = 0;
-  virtual double MaxSlack() const = 0;
+  virtual double MaxSlack() const = 0;  // obstacle rows
+  virtual StateSlack MaxStateSlack() const = 0;
   // d f(x, u) / d x of the prediction model (nx x nx), e.g. for covariance propagation.
   virtual Eigen::MatrixXd StateJacobian(const Eigen::VectorXd& x,
                                         const Eigen::VectorXd& u) const = 0;

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "control/models/jet.h"
 #include "control/mpc/mpc_nlp.h"
+#include "control/mpc/soft_state_rows.h"
 
 namespace auvsim {
 
@@ -40,12 +42,20 @@ class MpcNlp final : public MpcNlpBase {
   using Index = Ipopt::Index;
   using Number = Ipopt::Number;
 
-  MpcNlp(const Model& model, const MpcConfig& config) : model_(model), config_(config) {
+  MpcNlp(const Model& model, const MpcConfig& config)
+      : model_(model), config_(config), soft_(config, Model::kPose[2], Model::kPose[3]) {
     p_ = config.horizon;
     balls_ = static_cast<int>(config.ball_offsets.size());
     rows_per_stage_ = config.obstacle_slots * balls_;
-    n_ = p_ * kNb + kNx + p_ * rows_per_stage_;
-    m_ = p_ * kNx + p_ * rows_per_stage_;
+    n_ = p_ * kNb + kNx + p_ * rows_per_stage_ + p_ * soft_.size();
+    m_ = p_ * kNx + p_ * rows_per_stage_ + p_ * soft_.size();
+    // Soft state bounds replace the hard ones (the configured bounds stay for guidance).
+    hard_min_ = config.state_min;
+    hard_max_ = config.state_max;
+    if (config.soft_state_bounds) {
+      hard_min_.setConstant(-std::numeric_limits<double>::infinity());
+      hard_max_.setConstant(std::numeric_limits<double>::infinity());
+    }
     for (int q = 0; q < 5; ++q) {
       if (Model::kPose[q] >= 0) pose_vars_.push_back(q);
     }
@@ -76,8 +86,18 @@ class MpcNlp final : public MpcNlpBase {
   }
   double MaxSlack() const override {
     double s = 0.0;
-    for (int i = p_ * kNb + kNx; i < n_; ++i) s = std::max(s, sol_[i]);
+    for (int i = p_ * kNb + kNx; i < SoftSlack(1, 0); ++i) s = std::max(s, sol_[i]);
     return s;
+  }
+  StateSlack MaxStateSlack() const override {
+    StateSlack out;
+    for (int k = 1; k <= p_; ++k) {
+      for (int r = 0; r < soft_.size(); ++r) {
+        double& worst = soft_.IsSeabed(r) ? out.seabed : out.bounds;
+        worst = std::max(worst, sol_[SoftSlack(k, r)]);
+      }
+    }
+    return out;
   }
 
   Eigen::MatrixXd StateJacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override {
@@ -122,6 +142,9 @@ class MpcNlp final : public MpcNlpBase {
           z_[Slack(k + 1, j, b)] = w.u[k][kNu + j * balls_ + b];
         }
       }
+      for (int r = 0; r < soft_.size(); ++r) {
+        z_[SoftSlack(k + 1, r)] = w.u[k][kNu + rows_per_stage_ + r];
+      }
     }
     out.ok = true;
     sol_ = z_;
@@ -140,8 +163,11 @@ class MpcNlp final : public MpcNlpBase {
     m = m_;
     nnz_jac_g =
         p_ * kNx * (kNb + 1) + p_ * rows_per_stage_ * (2 * static_cast<int>(pose_vars_.size()) + 1);
-    nnz_h_lag =
-        p_ * kNb * (kNb + 1) / 2 + kNx * (kNx + 1) / 2 + (p_ - 1) * kNu + p_ * rows_per_stage_;
+    for (int r = 0; r < soft_.size(); ++r) {
+      nnz_jac_g += p_ * (static_cast<int>(soft_.States(r).size()) + 1);
+    }
+    nnz_h_lag = p_ * kNb * (kNb + 1) / 2 + kNx * (kNx + 1) / 2 + (p_ - 1) * kNu +
+                p_ * rows_per_stage_ + p_ * soft_.size();
     index_style = C_STYLE;
     return true;
   }
@@ -204,7 +230,15 @@ class MpcNlp final : public MpcNlpBase {
         f += config_.R[i] * u[i] * u[i] + config_.S[i] * du * du;
       }
     }
-    for (int i = p_ * kNb + kNx; i < n_; ++i) f += config_.slack_penalty * (z[i] + z[i] * z[i]);
+    for (int i = p_ * kNb + kNx; i < SoftSlack(1, 0); ++i) {
+      f += config_.slack_penalty * (z[i] + z[i] * z[i]);
+    }
+    for (int k = 1; k <= p_; ++k) {
+      for (int r = 0; r < soft_.size(); ++r) {
+        const double v = z[SoftSlack(k, r)];
+        f += soft_.Penalty(r) * (v + v * v);
+      }
+    }
     obj = f;
     return true;
   }
@@ -224,8 +258,13 @@ class MpcNlp final : public MpcNlpBase {
         if (k > 0) grad[U(k - 1) + i] -= 2.0 * config_.S[i] * du;
       }
     }
-    for (int i = p_ * kNb + kNx; i < n_; ++i) {
+    for (int i = p_ * kNb + kNx; i < SoftSlack(1, 0); ++i) {
       grad[i] = config_.slack_penalty * (1.0 + 2.0 * z[i]);
+    }
+    for (int k = 1; k <= p_; ++k) {
+      for (int r = 0; r < soft_.size(); ++r) {
+        grad[SoftSlack(k, r)] = soft_.Penalty(r) * (1.0 + 2.0 * z[SoftSlack(k, r)]);
+      }
     }
     return true;
   }
@@ -247,6 +286,9 @@ class MpcNlp final : public MpcNlpBase {
           }
           g[ObsRow(k, j, b)] = value;
         }
+      }
+      for (int r = 0; r < soft_.size(); ++r) {
+        g[SoftRow(k, r)] = soft_.Value(r, z + X(k), par_.x0) + z[SoftSlack(k, r)];
       }
     }
     return true;
@@ -311,6 +353,21 @@ class MpcNlp final : public MpcNlpBase {
           }
         }
       }
+      for (int r = 0; r < soft_.size(); ++r) {
+        const std::vector<int>& states = soft_.States(r);
+        if (values) {
+          soft_.Gradient(r, z + X(k), values + e);
+          e += static_cast<int>(states.size());
+          values[e++] = 1.0;
+        } else {
+          for (int i : states) {
+            iRow[e] = SoftRow(k, r);
+            jCol[e++] = X(k) + i;
+          }
+          iRow[e] = SoftRow(k, r);
+          jCol[e++] = SoftSlack(k, r);
+        }
+      }
     }
     return true;
   }
@@ -335,7 +392,7 @@ class MpcNlp final : public MpcNlpBase {
           jCol[e++] = U(k - 1) + i;
         }
       }
-      for (int i = p_ * kNb + kNx; i < n_; ++i) {
+      for (int i = p_ * kNb + kNx; i < n_; ++i) {  // obstacle slacks, then soft-row slacks
         iRow[e] = jCol[e] = i;
         ++e;
       }
@@ -367,6 +424,12 @@ class MpcNlp final : public MpcNlpBase {
             AddPoseHessian(HJet(z + X(k - 1), k - 1, j, b), -mu * decay, &blocks[k - 1]);
         }
       }
+      for (int r = 0; r < soft_.size(); ++r) {
+        const double curvature = soft_.PitchCurvature(r, z + X(k));
+        if (curvature != 0.0) {
+          blocks[k](Model::kPose[3], Model::kPose[3]) += lambda[SoftRow(k, r)] * curvature;
+        }
+      }
     }
     int e = 0;
     for (int k = 0; k <= p_; ++k) {
@@ -378,8 +441,11 @@ class MpcNlp final : public MpcNlpBase {
     for (int k = 1; k < p_; ++k) {
       for (int i = 0; i < kNu; ++i) values[e++] = -2.0 * obj_factor * config_.S[i];
     }
-    for (int i = p_ * kNb + kNx; i < n_; ++i)
+    for (int i = p_ * kNb + kNx; i < SoftSlack(1, 0); ++i)
       values[e++] = 2.0 * obj_factor * config_.slack_penalty;
+    for (int k = 1; k <= p_; ++k) {
+      for (int r = 0; r < soft_.size(); ++r) values[e++] = 2.0 * obj_factor * soft_.Penalty(r);
+    }
     return true;
   }
 
@@ -416,6 +482,13 @@ class MpcNlp final : public MpcNlpBase {
   int ObsRow(int k, int j, int b) const {
     return p_ * kNx + ((k - 1) * config_.obstacle_slots + j) * balls_ + b;
   }
+  // The soft state rows of stage k = 1..p and their slacks, after the obstacle ones.
+  int SoftSlack(int k, int r) const {
+    return p_ * kNb + kNx + p_ * rows_per_stage_ + (k - 1) * soft_.size() + r;
+  }
+  int SoftRow(int k, int r) const {
+    return p_ * kNx + p_ * rows_per_stage_ + (k - 1) * soft_.size() + r;
+  }
   static constexpr double kUsableViolation = 1e-4;
   double MaxViolation(const Number* g) const {
     double v = 0.0;
@@ -429,8 +502,8 @@ class MpcNlp final : public MpcNlpBase {
   }
   // The bounds of state i at stages 1..p: the configured ones relaxed to the measured state
   // (get_bounds_info says why); the NLP, the warm start and the SQP's QP share them.
-  double StateLower(int i) const { return std::min(config_.state_min[i], par_.x0[i]); }
-  double StateUpper(int i) const { return std::max(config_.state_max[i], par_.x0[i]); }
+  double StateLower(int i) const { return std::min(hard_min_[i], par_.x0[i]); }
+  double StateUpper(int i) const { return std::max(hard_max_[i], par_.x0[i]); }
 
   template <class S>
   void Pose(const S* x, S pose[5]) const {
@@ -496,12 +569,14 @@ class MpcNlp final : public MpcNlpBase {
   // The QP of one SQP step around the starting point z_ (x-bar, u-bar), in the step
   // (Delta x, Delta u) and the absolute slacks. The input-change cost couples u_k and u_{k-1}, so
   // the QP's stage state is [Delta x_k; Delta u_{k-1}] (fixed at 0 for k = 0) and its stage
-  // input [Delta u_k; slacks of the obstacle rows at stage k+1]. Those rows are written at stage k
-  // through the linearized dynamics, so the CBF form h(x_{k+1}) - (1 - gamma) h(x_k) stays
-  // stage-wise. Costs follow eval_f (no 1/2): Hessians 2Q, 2R, 2S, 2 rho.
+  // input [Delta u_k; slacks of the obstacle rows at stage k+1; slacks of its soft state rows].
+  // Those rows are written at stage k through the linearized dynamics, so the CBF form
+  // h(x_{k+1}) - (1 - gamma) h(x_k) stays stage-wise and stage p needs no input. Costs follow
+  // eval_f (no 1/2): Hessians 2Q, 2R, 2S, 2 rho.
   OcpQp LinearizedQp() const {
     constexpr int kNxAug = kNx + kNu;  // the QP's stage state [Delta x_k; Delta u_{k-1}]
     const int ns = rows_per_stage_;
+    const int nsoft = soft_.size();
     const double decay = 1.0 - config_.cbf_gamma;
     OcpQp qp;
     qp.x0 = Eigen::VectorXd::Zero(kNxAug);
@@ -510,8 +585,8 @@ class MpcNlp final : public MpcNlpBase {
     double xn[kNx];
     for (int k = 0; k <= p_; ++k) {
       const bool last = k == p_;
-      const int nv = last ? 0 : kNu + ns;
-      const int max_rows = 2 * kNx + (last ? 0 : 2 * kNu + 2 * ns);
+      const int nv = last ? 0 : kNu + ns + nsoft;
+      const int max_rows = 2 * kNx + (last ? 0 : 2 * kNu + 2 * ns + 2 * nsoft);
       OcpQpStage st = OcpQpStage::Zero(kNxAug, nv, max_rows, last);
       const double* x = &z_[X(k)];
       int row = 0;
@@ -579,6 +654,7 @@ class MpcNlp final : public MpcNlpBase {
             st.d[row++] = -(next.v + g_next.dot(st.b.template head<kNx>()) - decay * now.v);
           }
         }
+        AddSoftRows(k, J, &st, &row);
       }
       st.C.conservativeResize(row, Eigen::NoChange);
       st.D.conservativeResize(row, Eigen::NoChange);
@@ -586,6 +662,30 @@ class MpcNlp final : public MpcNlpBase {
       qp.stages.push_back(std::move(st));
     }
     return qp;
+  }
+
+  // Stage k's part of LinearizedQp for the soft state rows of stage k + 1: c(x_{k+1}) + s >= 0
+  // linearized through the dynamics (Jacobian J, defect st->b), and s >= 0 with its penalty.
+  void AddSoftRows(int k, const Eigen::Matrix<double, kNx, kNb>& J, OcpQpStage* st,
+                   int* row) const {
+    const int first = kNu + rows_per_stage_;
+    const double* next = &z_[X(k + 1)];
+    for (int r = 0; r < soft_.size(); ++r) {
+      const int v = first + r;
+      st->R(v, v) = 2.0 * soft_.Penalty(r);
+      st->r[v] = soft_.Penalty(r);
+      st->D(*row, v) = 1.0;
+      st->d[(*row)++] = 0.0;
+      const std::vector<int>& states = soft_.States(r);
+      double gradient[2];
+      soft_.Gradient(r, next, gradient);
+      Eigen::Matrix<double, 1, kNx> g = Eigen::Matrix<double, 1, kNx>::Zero();
+      for (size_t a = 0; a < states.size(); ++a) g[states[a]] = gradient[a];
+      st->C.row(*row).template head<kNx>() = g * J.template leftCols<kNx>();
+      st->D.row(*row).template head<kNu>() = g * J.template rightCols<kNu>();
+      st->D(*row, v) = 1.0;
+      st->d[(*row)++] = -(soft_.Value(r, next, par_.x0) + g.dot(st->b.template head<kNx>()));
+    }
   }
 
   void SetInitialState() {
@@ -617,7 +717,7 @@ class MpcNlp final : public MpcNlpBase {
       model_.Step(&z_[X(k)], &z_[U(k)], &z_[X(k + 1)]);
       for (int i = 0; i < kNx; ++i) {
         double& v = z_[X(k + 1) + i];
-        v = std::clamp(v, config_.state_min[i], config_.state_max[i]);
+        v = std::clamp(v, hard_min_[i], hard_max_[i]);
       }
     }
     for (int k = 1; k <= p_; ++k) {
@@ -629,6 +729,9 @@ class MpcNlp final : public MpcNlpBase {
           }
           z_[Slack(k, j, b)] = std::max(0.0, -h);
         }
+      }
+      for (int r = 0; r < soft_.size(); ++r) {
+        z_[SoftSlack(k, r)] = std::max(0.0, -soft_.Value(r, &z_[X(k)], par_.x0));
       }
     }
   }
@@ -664,6 +767,10 @@ class MpcNlp final : public MpcNlpBase {
           }
         }
       }
+      for (int r = 0; r < soft_.size(); ++r) {
+        lambda_[SoftRow(k, r)] = sol_lambda_[SoftRow(src, r)];
+        CopyVar(SoftSlack(src, r), SoftSlack(k, r));
+      }
     }
   }
   void CopyVar(int from, int to) {
@@ -674,6 +781,8 @@ class MpcNlp final : public MpcNlpBase {
 
   Model model_;
   MpcConfig config_;
+  SoftStateRows soft_;
+  Eigen::Matrix<double, kNx, 1> hard_min_, hard_max_;  // the state bounds held as bounds
   MpcParameters par_;
   int p_ = 0, balls_ = 0, rows_per_stage_ = 0, n_ = 0, m_ = 0;
   std::vector<int> pose_vars_;

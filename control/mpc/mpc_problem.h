@@ -3,6 +3,7 @@
 // fixed configuration (weights, bounds, constraint layout) and per-solve parameters (measured
 // state, previous input, reference per stage, obstacle constraints per stage).
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +21,13 @@ struct MpcConfig {
   std::vector<double> ball_offsets;  // hull-cover ball centres along body x from the CB
   double cbf_gamma = 1.0;            // h(k+1) >= (1 - gamma) h(k); 1 = distance constraint
   double slack_penalty = 1e3;        // rho in rho * (s + s^2)
+  // The state bounds as soft rows (control/mpc/soft_state_rows.h) instead of variable bounds.
+  bool soft_state_bounds = false;
+  double state_bound_penalty = 1e4;  // their rho
+  // The seabed half-space: the hull's axis ends (offsets along body x from the CB) stay at
+  // z <= seabed_max_z (seabed depth - hull radius - safety margin); +inf = no seabed.
+  double seabed_max_z = std::numeric_limits<double>::infinity();
+  std::vector<double> hull_axis_ends;
 };
 
 // One obstacle constraint at one stage, already inflated for the hull ball and the margin:

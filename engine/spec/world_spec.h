@@ -425,6 +425,24 @@ inline const std::vector<std::string_view>& EnumNames(MpcSolverKind) {
   return names;
 }
 
+// How the MPC holds controller.mpc.state_min/max. "hard": variable bounds of the NLP (the
+// paper's eq. 43; a measured state already outside keeps that level allowed). "soft": each
+// finite bound a row x + s >= min (x - s <= max) at stages 1..p with its own slack s >= 0
+// costing penalty * (s + s^2): an exact penalty, so a problem the hard bounds leave feasible
+// keeps its solution while penalty exceeds every bound multiplier (the marginal cost of the
+// bound; worlds/README.md says how the default was picked), and one they make
+// infeasible still has a plan, the least violation first.
+struct StateBoundsSpec {
+  std::string kind = "hard";
+  double penalty = 1e4;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("kind", &kind, check::OneOf{"hard", "soft"});
+    a->Visit("penalty", &penalty, check::InRange{1e-3, 1e9});
+  }
+};
+
 struct MpcSpec {
   // The prediction model, by its name in the table of engine/spec/prediction_models.h.
   PredictionModel model = PredictionModel::kHorizontal;
@@ -434,9 +452,10 @@ struct MpcSpec {
   Eigen::VectorXd S;  // input-change weights
   Eigen::VectorXd input_min, input_max;
   Eigen::VectorXd state_min, state_max;  // .inf / -.inf where unconstrained
+  StateBoundsSpec state_bounds;
   ObstacleSelectionSpec obstacle_selection;
   double safety_margin = 0.3;  // m, added to the hull inflation
-  double slack_penalty = 1e3;  // exact L1 penalty on obstacle-constraint slack
+  double slack_penalty = 1e3;  // exact L1 penalty on obstacle- and seabed-constraint slack
   // Discrete-time CBF decay: h(x_{k+1}) >= (1 - cbf_gamma) h(x_k); 1 = the paper's plain
   // distance constraint (eq. 44), smaller values start avoiding earlier.
   double cbf_gamma = 1.0;
@@ -459,6 +478,7 @@ struct MpcSpec {
     a->Visit("input_max", &input_max);
     a->Visit("state_min", &state_min, check::AllowInfinite{});
     a->Visit("state_max", &state_max, check::AllowInfinite{});
+    a->Visit("state_bounds", &state_bounds);
     a->Visit("obstacle_selection", &obstacle_selection);
     a->Visit("safety_margin", &safety_margin, check::NonNegative{});
     a->Visit("slack_penalty", &slack_penalty, check::Positive{});

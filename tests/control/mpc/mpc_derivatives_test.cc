@@ -1,7 +1,8 @@
 // Exact derivatives of the MPC NLP (gradient, constraint Jacobian, Lagrangian Hessian) against
 // central finite differences, for every prediction model, with obstacle constraints, the
-// discrete-time CBF coupling (gamma < 1) and random multipliers; and for the GP-MPC models
-// (nominal + GP mean), where the tracking model's acceleration inputs join the Hessian.
+// discrete-time CBF coupling (gamma < 1), soft state bounds and seabed rows, and random
+// multipliers; and for the GP-MPC models (nominal + GP mean), where the tracking model's
+// acceleration inputs join the Hessian.
 // Tolerance: |exact - fd| <= 1e-4 * (1 + |exact|) with step 1e-6 (the FD truncation error of
 // these smooth functions is ~1e-8 relative; v|v| terms are kept away from v = 0).
 
@@ -75,10 +76,26 @@ std::vector<double> RandomPoint(int n, std::mt19937* rng) {
   return z;
 }
 
+// The soft state rows on top: every state bounded on one side or both, a seabed under the hull's
+// axis ends (rows on z and theta for the models that have them).
 template <class Model>
-void CheckDerivatives(const Model& model, bool planar_only) {
+MpcConfig WithSoftStateRows(MpcConfig c) {
+  for (int i = 0; i < Model::kNx; ++i) {
+    if (i % 3 != 2) c.state_min[i] = -0.5 - 0.1 * i;
+    if (i % 3 != 1) c.state_max[i] = 0.6 + 0.1 * i;
+  }
+  c.soft_state_bounds = true;
+  c.state_bound_penalty = 3.0;
+  c.seabed_max_z = 0.4;
+  c.hull_axis_ends = {-0.55, 0.45};
+  return c;
+}
+
+template <class Model>
+void CheckDerivatives(const Model& model, bool planar_only, bool soft_state_rows = false) {
   std::mt19937 rng(7);
-  const MpcConfig config = MakeConfig<Model>(4);
+  const MpcConfig config =
+      soft_state_rows ? WithSoftStateRows<Model>(MakeConfig<Model>(4)) : MakeConfig<Model>(4);
   MpcNlp<Model> nlp(model, config);
   nlp.SetParameters(MakeParameters<Model>(config, &rng, planar_only));
   Index n, m, nnz_j, nnz_h;
@@ -171,6 +188,14 @@ void CheckDerivatives(const Model& model, bool planar_only) {
 
 TEST(MpcDerivativesTest, TrackingModelMatchesFiniteDifferences) {
   CheckDerivatives(TrackingModel(0.1), false);
+}
+
+TEST(MpcDerivativesTest, TrackingModelWithSoftStateRowsMatchesFiniteDifferences) {
+  CheckDerivatives(TrackingModel(0.1), false, true);
+}
+
+TEST(MpcDerivativesTest, ThreeDModelWithSoftStateRowsMatchesFiniteDifferences) {
+  CheckDerivatives(ThreeDModel(Remus100Coefficients{}, 0.2), false, true);
 }
 
 TEST(MpcDerivativesTest, HorizontalModelMatchesFiniteDifferences) {
