@@ -427,7 +427,7 @@ HullClearance::HullClearance(const World& world) : impl_(std::make_unique<Impl>(
   impl_->seabed = world.spec.environment.seabed_depth;
   for (size_t i = 0; i < world.spec.obstacles.size(); ++i) {
     const ObstacleSpec& spec = world.spec.obstacles[i];
-    Obstacle o;
+    Obstacle& o = impl_->obstacles.emplace_back();
     if (const auto* e = std::get_if<EllipsoidSpec>(&spec)) {
       o.shape = EllipsoidObstacle{e->radii};
       o.bound_radius = e->radii.maxCoeff();
@@ -452,7 +452,6 @@ HullClearance::HullClearance(const World& world) : impl_(std::make_unique<Impl>(
         o.bound_radius = std::max(o.bound_radius, (v - mo.bound_center_local).norm());
       o.shape = std::move(mo);
     }
-    impl_->obstacles.push_back(std::move(o));
   }
 }
 
