@@ -89,7 +89,7 @@ void WriteShowcaseRun(const fs::path& dir) {
     }
     const int nearest = std::min(3, static_cast<int>(x / 18.0));
     constraints << t << "," << nearest << ",ellipsoid," << 15.0 + 18.0 * nearest << ","
-                << (nearest % 2 ? 3.0 : -3.0) << ",6,3.8,2.8,2.8\n";
+                << (nearest % 2 ? 3.0 : -3.0) << ",6,3.8,2.8,2.8,1,0,0,0\n";
     solves << t << "," << 2.0 + 0.5 * std::sin(t) << ",3,0,0\n";
   }
 }

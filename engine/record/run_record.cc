@@ -207,6 +207,32 @@ std::vector<PlanStep> ReadRoutes(const std::filesystem::path& file) {
   return ReadPointBlocks(file, "index");
 }
 
+namespace {
+
+// A shell's orientation from constraints.csv's quaternion columns, checked to be a unit
+// quaternion (within what a hand-edited file's rounding leaves) and normalized. A file without
+// any of the columns was written when every shell was axis-aligned: identity.
+Eigen::Quaterniond OrientationAt(const CsvTable& table, int row) {
+  using run_schema::kConstraintOrientationColumns;
+  const bool any =
+      std::any_of(kConstraintOrientationColumns.begin(), kConstraintOrientationColumns.end(),
+                  [&](std::string_view c) { return table.Has(std::string(c)); });
+  if (!any) return Eigen::Quaterniond::Identity();
+  double q[4];
+  for (size_t k = 0; k < kConstraintOrientationColumns.size(); ++k)
+    q[k] = table.Numbers(std::string(kConstraintOrientationColumns[k]))[row];
+  Eigen::Quaterniond orientation(q[0], q[1], q[2], q[3]);
+  const double norm = orientation.norm();
+  if (!(std::abs(norm - 1.0) <= 1e-6)) {
+    throw CsvError(table.name() + ":" + std::to_string(table.LineOf(row)) +
+                   ": columns 'qw,qx,qy,qz' must be a unit quaternion, got norm " +
+                   std::to_string(norm));
+  }
+  return orientation.normalized();
+}
+
+}  // namespace
+
 std::vector<ConstraintStep> ReadConstraints(const std::filesystem::path& file) {
   const CsvTable table = CsvTable::Read(file, {"shape"});
   const std::vector<double>& t = table.Numbers("t");
@@ -221,7 +247,7 @@ std::vector<ConstraintStep> ReadConstraints(const std::filesystem::path& file) {
     if (steps.empty() || steps.back().t != t[row]) steps.push_back({t[row], {}});
     steps.back().shells.push_back({IntegerAt(table, "obstacle", row), shapes[row],
                                    Row3(table, "cx", "cy", "cz", row),
-                                   Row3(table, "ax", "ay", "az", row)});
+                                   Row3(table, "ax", "ay", "az", row), OrientationAt(table, row)});
   }
   return steps;
 }

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "engine/common/types.h"
 
 namespace auvsim {
@@ -43,7 +45,9 @@ struct ConstraintShell {
   int obstacle = 0;
   std::string shape;  // "ellipsoid" or "cylinder"
   Vec3 center = Vec3::Zero();
-  Vec3 axes = Vec3::Zero();  // semi-axes; cylinder: az = half height
+  Vec3 axes = Vec3::Zero();  // semi-axes in the shell's frame; cylinder: az = half height
+  // Turns the shell's frame into NED (unit; identity for axis-aligned shells and cylinders).
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
 struct ConstraintStep {

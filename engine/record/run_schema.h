@@ -13,9 +13,13 @@
 //                   the last row holds the inputs in force when the run ended.
 //  plan.csv         t,stage,x,y,z: the controller's predicted CB positions at each control step
 //                   (stage 0 = now). Absent for open loop.
-//  constraints.csv  t,obstacle,shape,cx,cy,cz,ax,ay,az: obstacle constraints active at each
-//                   control step, inflated as imposed; shape is "ellipsoid" or "cylinder"
-//                   (az = half height).
+//  constraints.csv  t,obstacle,shape,cx,cy,cz,ax,ay,az,qw,qx,qy,qz: obstacle constraints
+//                   active at each control step, inflated as imposed; shape is "ellipsoid" or
+//                   "cylinder" (az = half height); ax ay az are the semi-axes in the shell's
+//                   frame, qw..qz the unit quaternion turning that frame into NED (1,0,0,0 for
+//                   axis-aligned shells; oriented for mesh pieces). Files without the quaternion
+//                   columns (before oriented mesh pieces, when every shell was axis-aligned)
+//                   read as identity.
 //  solves.csv       t,solve_ms,iterations,failed,nominal_fallback: one row per control step at
 //                   which the controller solved (MPC, GP-MPC): wall time (ms) and iterations of
 //                   every solve of the step together (GP-MPC: a failed GP-MPC solve plus the
@@ -59,8 +63,16 @@ inline constexpr std::string_view kClearance = "clearance_m";
 inline constexpr std::array<std::string_view, 3> kReferenceColumns = {"ref_x", "ref_y", "ref_z"};
 
 inline constexpr std::array<std::string_view, 5> kPlanColumns = {"t", "stage", "x", "y", "z"};
-inline constexpr std::array<std::string_view, 9> kConstraintColumns = {
-    "t", "obstacle", "shape", "cx", "cy", "cz", "ax", "ay", "az"};
+inline constexpr std::array<std::string_view, 13> kConstraintColumns = {
+    "t", "obstacle", "shape", "cx", "cy", "cz", "ax", "ay", "az", "qw", "qx", "qy", "qz"};
+// The orientation's columns, the last four of kConstraintColumns (w first).
+inline constexpr std::array<std::string_view, 4> kConstraintOrientationColumns = {"qw", "qx", "qy",
+                                                                                  "qz"};
+static_assert([] {
+  for (size_t k = 0; k < kConstraintOrientationColumns.size(); ++k)
+    if (kConstraintColumns[9 + k] != kConstraintOrientationColumns[k]) return false;
+  return true;
+}());
 inline constexpr std::array<std::string_view, 5> kSolveColumns = {"t", "solve_ms", "iterations",
                                                                   "failed", "nominal_fallback"};
 inline constexpr std::array<std::string_view, 6> kRouteColumns = {"t", "index", "x",

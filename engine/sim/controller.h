@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "engine/common/types.h"
 #include "engine/world/obstacle_state.h"
@@ -20,12 +21,15 @@ namespace auvsim {
 struct World;
 
 // An obstacle constraint as the controller imposed it (already inflated for the hull and the
-// margin), axis-aligned in NED. Cylinders are vertical: `radii.z()` is half the height.
+// margin) in NED. `orientation` turns the shell's frame, whose axes the semi-axes `radii` lie
+// along, into NED (identity for world ellipsoids; mesh pieces are oriented). Cylinders are
+// vertical and axis-aligned: `radii.z()` is half the height.
 struct ActiveConstraint {
   int obstacle = 0;  // index in WorldSpec::obstacles
   bool cylinder = false;
   Vec3 center = Vec3::Zero();
   Vec3 radii = Vec3::Ones();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
 // One pose of a route a controller planned (NED CB position, heading).

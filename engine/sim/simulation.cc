@@ -216,9 +216,10 @@ void Simulation::Advance(const Eigen::VectorXd& command, const ControlResult* re
       constraints_csv_.push_back(',');
       constraints_csv_.append(std::to_string(c.obstacle))
           .append(c.cylinder ? ",cylinder," : ",ellipsoid,");
-      const double row[] = {c.center.x(), c.center.y(), c.center.z(),
-                            c.radii.x(),  c.radii.y(),  c.radii.z()};
-      AppendCsvRow(&constraints_csv_, row, 6);
+      const Eigen::Quaterniond& q = c.orientation;
+      const double row[] = {c.center.x(), c.center.y(), c.center.z(), c.radii.x(), c.radii.y(),
+                            c.radii.z(),  q.w(),        q.x(),        q.y(),       q.z()};
+      AppendCsvRow(&constraints_csv_, row, 10);
     }
     if (result->solve) {
       solved_ = true;

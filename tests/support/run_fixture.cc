@@ -78,8 +78,8 @@ void WriteTestRun(const std::filesystem::path& dir, double duration, double rate
     for (int stage = 0; stage < 5; ++stage) {
       plan << t << "," << stage << "," << x + 1.5 * stage << "," << y << ",5\n";
     }
-    constraints << t << ",0,ellipsoid,12,3,5,2.8,2.3,2.3\n";
-    constraints << t << ",1,cylinder,20," << -3 + 0.2 * t << ",6,1.8,2.3,4\n";
+    constraints << t << ",0,ellipsoid,12,3,5,2.8,2.3,2.3,1,0,0,0\n";
+    constraints << t << ",1,cylinder,20," << -3 + 0.2 * t << ",6,1.8,2.3,4,1,0,0,0\n";
     obstacles << t << ",0,12,3,5\n";
     obstacles << t << ",1,20," << -3 + 0.2 * t << ",6\n";
   }

@@ -131,5 +131,33 @@ TEST(RunRecord, RejectsTimeGoingBackwards) {
               ::testing::ThrowsMessage<CsvError>(HasSubstr("trajectory.csv: not found")));
 }
 
+// A file from before oriented shells (no qw..qz) reads as axis-aligned; a partial quaternion or
+// one that is not a unit quaternion is rejected with its line.
+TEST(RunRecord, ConstraintOrientationDefaultsToIdentityAndMustBeUnit) {
+  const auto dir = testing::FreshTestDir();
+  const auto file = dir / "constraints.csv";
+  testing::WriteFile(file, "t,obstacle,shape,cx,cy,cz,ax,ay,az\n0,0,ellipsoid,1,2,3,4,5,6\n");
+  const std::vector<ConstraintStep> old = ReadConstraints(file);
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_TRUE(old[0].shells[0].orientation.toRotationMatrix().isIdentity(0.0));
+  testing::WriteFile(
+      file, "t,obstacle,shape,cx,cy,cz,ax,ay,az,qw,qx,qy\n0,0,ellipsoid,1,2,3,4,5,6,1,0,0\n");
+  EXPECT_THAT([&] { ReadConstraints(file); },
+              ::testing::ThrowsMessage<CsvError>(HasSubstr("missing column 'qz'")));
+  testing::WriteFile(file,
+                     "t,obstacle,shape,cx,cy,cz,ax,ay,az,qw,qx,qy,qz\n"
+                     "0,0,ellipsoid,1,2,3,4,5,6,0.7071068,0,0,0.7071068\n"
+                     "0,1,ellipsoid,1,2,3,4,5,6,1,0,0.5,0\n");
+  EXPECT_THAT([&] { ReadConstraints(file); },
+              ::testing::ThrowsMessage<CsvError>(
+                  HasSubstr("constraints.csv:3: columns 'qw,qx,qy,qz' must be a unit quaternion")));
+  testing::WriteFile(file,
+                     "t,obstacle,shape,cx,cy,cz,ax,ay,az,qw,qx,qy,qz\n"
+                     "0,0,ellipsoid,1,2,3,4,5,6,0.7071068,0,0,0.7071068\n");
+  const Eigen::Quaterniond q = ReadConstraints(file)[0].shells[0].orientation;
+  EXPECT_NEAR(q.norm(), 1.0, 1e-15);                                    // normalized
+  EXPECT_NEAR((q * Vec3::UnitX() - Vec3::UnitY()).norm(), 0.0, 1e-12);  // a quarter turn about z
+}
+
 }  // namespace
 }  // namespace auvsim

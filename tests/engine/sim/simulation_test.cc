@@ -11,8 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/record/run_record.h"
 #include "engine/record/run_schema.h"
 #include "engine/spec/load_world.h"
+#include "tests/support/run_fixture.h"
 
 namespace auvsim {
 namespace {
@@ -227,6 +229,47 @@ TEST(SimulationTest, SolveFiguresOfEachStepGoToSolvesCsv) {
             "t,solve_ms,iterations,failed,nominal_fallback\n0.1,12.5,7,0,0\n0.2,40,3000,1,1\n");
   sim.Reset(5);
   EXPECT_FALSE(sim.solved());
+}
+
+// constraints.csv as written by the loop reads back to the constraints handed in, a turned and
+// tilted shell's orientation exactly (shortest round-trip numbers) and an axis-aligned one's as
+// identity.
+TEST(SimulationTest, ConstraintsCsvRoundTripsAnOrientedShell) {
+  const World world = MakeWorld();
+  Simulation sim(world);
+  ControlResult result;
+  result.command = Command(1.0);
+  ActiveConstraint oriented;
+  oriented.obstacle = 2;
+  oriented.center = Vec3(12.5, -3.25, 7.0);
+  oriented.radii = Vec3(4.0, 1.5, 0.75);
+  oriented.orientation = Eigen::AngleAxisd(0.7, Vec3::UnitZ()) *
+                         Eigen::AngleAxisd(-0.3, Vec3(1.0, 2.0, 0.5).normalized());
+  ActiveConstraint cylinder;
+  cylinder.cylinder = true;
+  cylinder.center = Vec3(20.0, 1.0, 6.0);
+  cylinder.radii = Vec3(1.8, 2.3, 4.0);
+  result.constraints = {oriented, cylinder};
+  sim.Step(result);
+
+  const auto file = testing::FreshTestDir() / "constraints.csv";
+  testing::WriteFile(file, sim.constraints_csv());
+  const std::vector<ConstraintStep> steps = ReadConstraints(file);
+  ASSERT_EQ(steps.size(), 1u);
+  ASSERT_EQ(steps[0].shells.size(), 2u);
+  const ConstraintShell& a = steps[0].shells[0];
+  EXPECT_EQ(a.obstacle, 2);
+  EXPECT_EQ(a.shape, "ellipsoid");
+  EXPECT_EQ(a.center, oriented.center);
+  EXPECT_EQ(a.axes, oriented.radii);
+  EXPECT_LT((a.orientation.toRotationMatrix() - oriented.orientation.toRotationMatrix())
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-15);
+  const ConstraintShell& b = steps[0].shells[1];
+  EXPECT_EQ(b.shape, "cylinder");
+  EXPECT_EQ(b.axes, cylinder.radii);
+  EXPECT_TRUE(b.orientation.toRotationMatrix().isIdentity(0.0));
 }
 
 TEST(SimulationTest, InterruptEndsTheRunAsInterrupted) {
