@@ -7,6 +7,17 @@
 #include "engine/world/world.h"
 
 namespace auvsim {
+namespace {
+
+// The rotation whose columns are `axes` (orthonormal semi-axis directions), with the last one
+// negated when they form a left-handed frame: the ellipsoid is symmetric about every axis.
+Eigen::Quaterniond ShellOrientation(const Mat3& axes) {
+  Mat3 rotation = axes;
+  if (rotation.determinant() < 0.0) rotation.col(2) = -rotation.col(2);
+  return Eigen::Quaterniond(rotation).normalized();
+}
+
+}  // namespace
 
 ObstacleConstraints::ObstacleConstraints(const World& world)
     : world_(world),
@@ -135,18 +146,20 @@ void ObstacleConstraints::Fill(const ControlRequest& request, const std::vector<
     // Distinct from every world obstacle id so a slot's warm start follows the same piece.
     par->slot_ids[j] = static_cast<int>(obstacles_.size()) + piece.piece;
     const Vec3& radii = planar_model_ ? piece.planar_radii : piece.radii;
+    const Mat3& axes = planar_model_ ? piece.planar_axes : piece.axes;
     for (int k = 0; k <= p; ++k) {
       StageObstacle& so = par->obstacles[k][j];
       so.enabled = true;
       so.planar = planar_model_;
       so.radii = radii.array() + growth[k];
-      so.axes = planar_model_ ? piece.planar_axes : piece.axes;
+      so.axes = axes;
       so.center = predicted_center(id, mesh_trigger[id], k) + piece.offset;
     }
     ActiveConstraint ac;
     ac.obstacle = id;
     ac.center = pieces[n].center;
     ac.radii = radii;
+    ac.orientation = ShellOrientation(axes);
     active->push_back(ac);
   }
 }

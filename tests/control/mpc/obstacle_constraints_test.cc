@@ -157,5 +157,35 @@ TEST(ObstacleConstraints, MeshPiecesEnterTheStageConstraintOriented) {
   }
 }
 
+// The recorded constraints (constraints.csv, the frames' shells) are the stage-0 constraints the
+// solvers get: same centre and semi-axes, and an orientation giving the same ellipsoid (the
+// pieces' axes may form a left-handed frame; the recorded rotation is proper).
+TEST(ObstacleConstraints, RecordedMeshPiecesCarryTheirOrientation) {
+  const std::string rock = "  - mesh: {file: " + std::string(AUVSIM_SOURCE_DIR) +
+                           "/assets/rock_a.obj, position: [3, 0, 0], orientation: [0.3, -0.2, 0.9],"
+                           " scale: [2.5, 1, 1.2]}\n";
+  for (const std::string model : {"3d", "horizontal"}) {
+    const World world = Compile(rock, model);
+    const Filled f = Fill(world, VehicleState{}, std::vector<Vec3>(kHorizon + 1, Vec3::Zero()));
+    ASSERT_FALSE(f.active.empty()) << model;
+    bool turned = false;
+    for (size_t n = 0; n < f.active.size(); ++n) {
+      const ActiveConstraint& a = f.active[n];
+      const StageObstacle& so = f.par.obstacles[0][n];
+      ASSERT_TRUE(so.enabled) << model << " " << n;
+      EXPECT_EQ(a.center, so.center);
+      EXPECT_EQ(a.radii, so.radii);
+      const Mat3 r = a.orientation.toRotationMatrix();
+      EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
+      const Mat3 inverse_square = a.radii.cwiseProduct(a.radii).cwiseInverse().asDiagonal();
+      const Mat3 recorded = r * inverse_square * r.transpose();
+      const Mat3 imposed = so.axes * inverse_square * so.axes.transpose();
+      EXPECT_LT((recorded - imposed).cwiseAbs().maxCoeff(), 1e-12) << model << " " << n;
+      turned = turned || !r.isIdentity(1e-6);
+    }
+    EXPECT_TRUE(turned) << model;
+  }
+}
+
 }  // namespace
 }  // namespace auvsim
