@@ -317,15 +317,16 @@ void SceneBuilder::AddConstraintShells(double time, Scene* scene) const {
   const ConstraintStep* step = record_.ConstraintsAt(time);
   if (!step) return;
   for (const ConstraintShell& shell : step->shells) {
-    if (shell.shape == "cylinder") {
-      scene->meshes.push_back(
-          {primitives_.cylinder,
-           ScaledAt(shell.center, Vec3(shell.axes.x(), shell.axes.y(), 2.0 * shell.axes.z())),
-           kShellColor, Material::kShell});
-    } else {
-      scene->meshes.push_back(
-          {primitives_.sphere, ScaledAt(shell.center, shell.axes), kShellColor, Material::kShell});
-    }
+    const bool cylinder = shell.shape == "cylinder";
+    // The unit primitive scaled to the semi-axes in the shell's frame, then turned into NED.
+    const Vec3 scale =
+        cylinder ? Vec3(shell.axes.x(), shell.axes.y(), 2.0 * shell.axes.z()) : shell.axes;
+    Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+    pose.translate(shell.center);
+    pose.rotate(shell.orientation);
+    pose.scale(scale);
+    scene->meshes.push_back({cylinder ? primitives_.cylinder : primitives_.sphere, pose,
+                             kShellColor, Material::kShell});
   }
 }
 

@@ -57,8 +57,8 @@ RunRecord RecordOf(const Simulation& sim) {
   if (!last.constraints.empty()) {
     ConstraintStep step{now, {}};
     for (const ActiveConstraint& c : last.constraints) {
-      step.shells.push_back(
-          ConstraintShell{c.obstacle, c.cylinder ? "cylinder" : "ellipsoid", c.center, c.radii});
+      step.shells.push_back(ConstraintShell{c.obstacle, c.cylinder ? "cylinder" : "ellipsoid",
+                                            c.center, c.radii, c.orientation});
     }
     record.constraints.push_back(step);
   }

@@ -147,12 +147,15 @@ void BindSimulation(py::module_& m) {
               d["shape"] = c.cylinder ? "cylinder" : "ellipsoid";
               d["center"] = VectorToArray(c.center);
               d["radii"] = VectorToArray(c.radii);
+              d["orientation"] = VectorToArray(Eigen::Vector4d(
+                  c.orientation.w(), c.orientation.x(), c.orientation.y(), c.orientation.z()));
               out.append(d);
             }
             return out;
           },
           "Obstacle constraints as imposed (inflated): obstacle, shape, center, "
-          "radii (cylinders: radii[2] is half the height).")
+          "radii (semi-axes in the shell's frame; cylinders: radii[2] is half the height), "
+          "orientation (unit quaternion w, x, y, z turning the shell's frame into NED).")
       .def("__repr__", [](const ControlResult& r) {
         return "<auvsim.Plan " + std::to_string(r.predicted_positions.size()) + " stages, " +
                std::to_string(r.constraints.size()) + " constraints" +

@@ -66,7 +66,8 @@ def test_advance_uses_the_worlds_controller_and_records_its_plan():
     assert plan.positions.shape == (16, 3)  # horizon 15: stages 0..15
     assert plan.command.shape == (3,)
     assert isinstance(plan.constraints, list)
-    assert set(plan.constraints[0]) == {"obstacle", "shape", "center", "radii"}
+    assert set(plan.constraints[0]) == {"obstacle", "shape", "center", "radii", "orientation"}
+    assert list(plan.constraints[0]["orientation"]) == [1.0, 0.0, 0.0, 0.0]  # a world ellipsoid
 
 
 def test_obstacles_clearance_and_flags():

@@ -141,6 +141,62 @@ TEST_F(SceneTest, DrawsTheRouteInForce) {
   EXPECT_EQ(routes_drawn(3.0), Lines{replanned.points});
 }
 
+// The first shell drawn centred at `center`, or null.
+const SceneMesh* ShellAt(const Scene& scene, const Vec3& center) {
+  for (const SceneMesh& item : scene.meshes) {
+    if (item.material == Material::kShell && item.pose.translation().isApprox(center)) return &item;
+  }
+  return nullptr;
+}
+
+// An oriented shell (a mesh piece's) is drawn turned: every vertex of the drawn sphere lies on
+// the recorded ellipsoid, whose extent along each NED axis is the rotated one, not the
+// semi-axes'; a turned cylinder's rim and caps stay on the recorded cylinder.
+TEST_F(SceneTest, ConstraintShellsAreDrawnInTheirOrientation) {
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.6, Vec3::UnitZ()) *
+                                Eigen::AngleAxisd(0.4, Vec3::UnitY()));
+  const Eigen::Quaterniond yaw(Eigen::AngleAxisd(-0.8, Vec3::UnitZ()));
+  for (ConstraintStep& step : record_.constraints) {
+    step.shells[0].axes = Vec3(4.0, 1.5, 1.0);
+    step.shells[0].orientation = turn;
+    step.shells[1].orientation = yaw;
+  }
+  const SceneBuilder builder(world_, record_);
+  const Scene scene = builder.Build(2.0);
+  const ConstraintShell& ellipsoid = record_.ConstraintsAt(2.0)->shells[0];
+  const SceneMesh* drawn = ShellAt(scene, ellipsoid.center);
+  ASSERT_NE(drawn, nullptr);
+  const Mat3 r = turn.toRotationMatrix();
+  Vec3 low = Vec3::Constant(kInf), high = -low;
+  for (const Vec3& unit : drawn->mesh->vertices) {
+    const Vec3 p = drawn->pose * unit;
+    const Vec3 local = r.transpose() * (p - ellipsoid.center);
+    EXPECT_NEAR(local.cwiseQuotient(ellipsoid.axes).squaredNorm(), unit.squaredNorm(), 1e-9);
+    low = low.cwiseMin(p - ellipsoid.center);
+    high = high.cwiseMax(p - ellipsoid.center);
+  }
+  // Half extent of the rotated ellipsoid along axis i: the norm of row i of R diag(axes).
+  const Vec3 extent = (r * ellipsoid.axes.asDiagonal()).rowwise().norm();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LE(high[i], extent[i] + 1e-9);
+    EXPECT_GE(high[i], 0.9 * extent[i]) << i;  // the low-poly sphere falls short a little
+    EXPECT_NEAR(low[i], -high[i], 1e-9);
+  }
+  EXPECT_GT(extent.y(), 1.5 * ellipsoid.axes.y());  // an axis-aligned drawing is far narrower
+
+  const ConstraintShell& cylinder = record_.ConstraintsAt(2.0)->shells[1];
+  const SceneMesh* drawn_cylinder = ShellAt(scene, cylinder.center);
+  ASSERT_NE(drawn_cylinder, nullptr);
+  ASSERT_EQ(drawn_cylinder->mesh, builder.primitives().cylinder);
+  for (const Vec3& unit : drawn_cylinder->mesh->vertices) {
+    const Vec3 local =
+        yaw.toRotationMatrix().transpose() * (drawn_cylinder->pose * unit - cylinder.center);
+    EXPECT_NEAR(local.head<2>().cwiseQuotient(cylinder.axes.head<2>()).squaredNorm(),
+                unit.head<2>().squaredNorm(), 1e-9);
+    EXPECT_NEAR(local.z(), 2.0 * cylinder.axes.z() * unit.z(), 1e-9);
+  }
+}
+
 TEST_F(SceneTest, NoSeabedWhenInfiniteAndOptionalLayers) {
   world_.spec.environment.seabed_depth = kInf;
   SceneOptions options;
