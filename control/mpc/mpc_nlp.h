@@ -58,7 +58,7 @@ class ScopedCallbackTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
-// One Gauss-Newton SQP step on the multiple-shooting problem (see MpcNlpBase::SqpStep).
+// One SQP step on the multiple-shooting problem (see MpcNlpBase::SqpStep).
 struct SqpStepOutcome {
   bool ok = false;
   int qp_iterations = 0;
@@ -92,9 +92,11 @@ class MpcNlpBase : public Ipopt::TNLP {
                                         const Eigen::VectorXd& u) const = 0;
   virtual void ForgetSolution() = 0;
   // One SQP step from the current starting point (PrepareStart, or the previous SqpStep): the
-  // dynamics and the obstacle constraints linearized there, the quadratic cost exact (Gauss-
-  // Newton: no constraint curvature), solved by the structured QP solver, full step. On success
-  // the result is the stored solution and the next step's linearization point.
+  // dynamics and the obstacle constraints linearized there, the quadratic cost exact plus the
+  // convex part of the dynamics' curvature under the previous step's multipliers (none on a
+  // cold start; the obstacle rows' curvature is left out), solved by the structured QP solver,
+  // full step. On success the result is the stored solution and the next step's linearization
+  // point and multipliers.
   virtual SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) = 0;
   const CallbackTimes& callback_times() const { return callback_times_; }
 

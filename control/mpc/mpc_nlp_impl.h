@@ -8,6 +8,8 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include "control/models/jet.h"
 #include "control/mpc/mpc_nlp.h"
 
@@ -134,7 +136,13 @@ class MpcNlp final : public MpcNlpBase {
     sol_ = z_;
     sol_zl_.assign(n_, 0.0);
     sol_zu_.assign(n_, 0.0);
-    sol_lambda_.assign(m_, 0.0);  // Gauss-Newton needs no multipliers
+    // The QP's dynamics multipliers are the NLP's (Ipopt's sign: pi = -lambda); the next step's
+    // Hessian takes the dynamics curvature with them. The obstacle rows stay Gauss-Newton.
+    sol_lambda_.assign(m_, 0.0);
+    for (int k = 0; k < p_; ++k) {
+      for (int i = 0; i < kNx; ++i) sol_lambda_[k * kNx + i] = -w.pi[k + 1][i];
+    }
+    lambda_ = sol_lambda_;
     sol_slot_ids_ = par_.slot_ids;
     has_solution_ = true;
     return out;
@@ -500,12 +508,23 @@ class MpcNlp final : public MpcNlpBase {
     return out;
   }
 
+  // The positive semidefinite part of a symmetric matrix (negative eigenvalues dropped), so the
+  // QP stays convex; the stage's cost Hessian is positive semidefinite on its own.
+  static Eigen::Matrix<double, kNb, kNb> ConvexPart(const Eigen::Matrix<double, kNb, kNb>& m) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNb, kNb>> eig(m);
+    const auto& v = eig.eigenvectors();
+    return v * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * v.transpose();
+  }
+
   // The QP of one SQP step around the starting point z_ (x-bar, u-bar), in the step
   // (Delta x, Delta u) and the absolute slacks. The input-change cost couples u_k and u_{k-1}, so
   // the QP's stage state is [Delta x_k; Delta u_{k-1}] (fixed at 0 for k = 0) and its stage
   // input [Delta u_k; slacks of the obstacle rows at stage k+1]. Those rows are written at stage k
   // through the linearized dynamics, so the CBF form h(x_{k+1}) - (1 - gamma) h(x_k) stays
-  // stage-wise. Costs follow eval_f (no 1/2): Hessians 2Q, 2R, 2S, 2 rho.
+  // stage-wise. Costs follow eval_f (no 1/2): Hessians 2Q, 2R, 2S, 2 rho, plus the convex part of
+  // the dynamics' curvature under the last step's multipliers (lambda_): with the goal far ahead
+  // the position costates are large, and without that curvature (Gauss-Newton) heading changes
+  // look almost free to the QP, whose full steps then throw the rudder from bound to bound.
   OcpQp LinearizedQp() const {
     constexpr int kNxAug = kNx + kNu;  // the QP's stage state [Delta x_k; Delta u_{k-1}]
     const int ns = rows_per_stage_;
@@ -543,13 +562,18 @@ class MpcNlp final : public MpcNlpBase {
         const double* u = &z_[U(k)];
         J = StepJacobian(x, u);
         model_.Step(x, u, xn);
+        const Eigen::Matrix<double, kNb, kNb> curvature =
+            ConvexPart(-StepLagrangianHessian(x, u, &lambda_[k * kNx]));
+        st.Q.template topLeftCorner<kNx, kNx>() += curvature.template topLeftCorner<kNx, kNx>();
+        st.S.template topLeftCorner<kNu, kNx>() += curvature.template bottomLeftCorner<kNu, kNx>();
+        st.R.template topLeftCorner<kNu, kNu>() += curvature.template bottomRightCorner<kNu, kNu>();
         st.A.template topLeftCorner<kNx, kNx>() = J.template leftCols<kNx>();
         st.B.template topLeftCorner<kNx, kNu>() = J.template rightCols<kNu>();
         for (int i = 0; i < kNu; ++i) st.B(kNx + i, i) = 1.0;
         for (int i = 0; i < kNx; ++i) st.b[i] = xn[i] - z_[X(k + 1) + i];
         for (int i = 0; i < kNu; ++i) {
           const double du = u[i] - PreviousInput(z_.data(), k, i);
-          st.R(i, i) = 2.0 * (config_.R[i] + config_.S[i]);
+          st.R(i, i) += 2.0 * (config_.R[i] + config_.S[i]);
           st.r[i] = 2.0 * config_.R[i] * u[i] + 2.0 * config_.S[i] * du;
           if (k > 0) {
             st.Q(kNx + i, kNx + i) += 2.0 * config_.S[i];

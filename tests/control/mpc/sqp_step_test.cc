@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "control/models/horizontal_model.h"
 #include "control/mpc/mpc_solver.h"
 #include "tests/control/mpc/support/straight_run.h"
 
@@ -94,6 +96,46 @@ TEST(SqpStep, AWarmStepFromTheShiftedPlanLandsNearIpoptsNextOptimum) {
   ASSERT_TRUE(warm.ok) << warm.status;
   EXPECT_TRUE(warm.warm);
   EXPECT_LE(PlanDistance(sqp.nlp(), ipopt.nlp()), 1e-2);
+}
+
+// Worlds/paper/static_c's weights and bounds (position weight 10 towards a goal 60 m ahead,
+// input weights 1e-3 and 1e-6, +-30 deg rudder), no obstacle, started on the line of sight. The
+// large position costates make the dynamics' curvature dominate heading changes: a Gauss-Newton
+// QP misses it and its full steps threw the rudder from bound to bound on every sample (issue
+// 14); one warm step per control period must keep it smooth, as Ipopt's is.
+TEST(SqpStep, WarmStepsTowardsAFarGoalKeepTheRudderOffItsBounds) {
+  constexpr int kStaticHorizon = 15;
+  constexpr double kRudder = 0.5235987756;
+  MpcConfig c = StraightRunConfig(kStaticHorizon, kRudder, 1e-6);
+  c.Q = (Eigen::VectorXd(6) << 1e-6, 1e-6, 1e-6, 10, 10, 0.1).finished();
+  c.R = Eigen::VectorXd::Constant(2, 1e-3);
+  c.input_max[0] = 4.4;
+  c.state_min.head<3>() << 0, -0.9, -0.436332313;
+  c.state_max.head<3>() << 2, 0.9, 0.436332313;
+  const Eigen::Vector2d goal(49.0, 40.0);
+  const double heading = std::atan2(goal.y(), goal.x());
+  MpcParameters p = StraightRunParameters(
+      kStaticHorizon, (Eigen::VectorXd(6) << 1.5, 0, 0, 0, 0, heading).finished(),
+      (Eigen::VectorXd(2) << 4.4, 0.0).finished());
+  MpcSolver sqp(HorizontalNlp(c), IpoptSpec{}, MpcSolverKind::kSqpRti);
+  const HorizontalModel plant(Remus100Coefficients{}, 0.1);
+  double max_rudder = 0.0;
+  for (int step = 0; step < 30; ++step) {
+    const Eigen::Vector2d position(p.x0[3], p.x0[4]);
+    for (Eigen::VectorXd& r : p.x_ref) {
+      r.setZero();
+      r.segment<2>(3) = goal;
+      r[5] = std::atan2(goal.y() - position.y(), goal.x() - position.x());
+    }
+    const SolveOutcome out = sqp.Solve(p, 1);
+    ASSERT_TRUE(out.ok) << "step " << step << ": " << out.status;
+    p.u_prev = sqp.nlp().SolutionInput(0);
+    Eigen::VectorXd next(6);
+    plant.Step(p.x0.data(), p.u_prev.data(), next.data());
+    p.x0 = next;
+    if (step >= 5) max_rudder = std::max(max_rudder, std::abs(p.u_prev[1]));
+  }
+  EXPECT_LE(max_rudder, 0.1 * kRudder);
 }
 
 }  // namespace
