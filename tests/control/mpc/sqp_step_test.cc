@@ -99,10 +99,11 @@ TEST(SqpStep, AWarmStepFromTheShiftedPlanLandsNearIpoptsNextOptimum) {
 }
 
 // Worlds/paper/static_c's weights and bounds (position weight 10 towards a goal 60 m ahead,
-// input weights 1e-3 and 1e-6, +-30 deg rudder), no obstacle, started on the line of sight. The
-// large position costates make the dynamics' curvature dominate heading changes: a Gauss-Newton
-// QP misses it and its full steps threw the rudder from bound to bound on every sample (issue
-// 14); one warm step per control period must keep it smooth, as Ipopt's is.
+// input weights 1e-3 and 1e-6, +-30 deg rudder), no obstacle, started 0.68 rad off the line of
+// sight; after 5 s the vehicle runs straight along it. The large position costates make the
+// dynamics' curvature dominate heading changes: a Gauss-Newton QP misses it and its full steps
+// threw the rudder from bound to bound on every sample (issue 14); one warm step per control
+// period must keep it smooth, as Ipopt's is.
 TEST(SqpStep, WarmStepsTowardsAFarGoalKeepTheRudderOffItsBounds) {
   constexpr int kStaticHorizon = 15;
   constexpr double kRudder = 0.5235987756;
@@ -113,14 +114,13 @@ TEST(SqpStep, WarmStepsTowardsAFarGoalKeepTheRudderOffItsBounds) {
   c.state_min.head<3>() << 0, -0.9, -0.436332313;
   c.state_max.head<3>() << 2, 0.9, 0.436332313;
   const Eigen::Vector2d goal(49.0, 40.0);
-  const double heading = std::atan2(goal.y(), goal.x());
-  MpcParameters p = StraightRunParameters(
-      kStaticHorizon, (Eigen::VectorXd(6) << 1.5, 0, 0, 0, 0, heading).finished(),
-      (Eigen::VectorXd(2) << 4.4, 0.0).finished());
+  MpcParameters p =
+      StraightRunParameters(kStaticHorizon, (Eigen::VectorXd(6) << 1.5, 0, 0, 0, 0, 0).finished(),
+                            (Eigen::VectorXd(2) << 4.4, 0.0).finished());
   MpcSolver sqp(HorizontalNlp(c), IpoptSpec{}, MpcSolverKind::kSqpRti);
   const HorizontalModel plant(Remus100Coefficients{}, 0.1);
   double max_rudder = 0.0;
-  for (int step = 0; step < 30; ++step) {
+  for (int step = 0; step < 100; ++step) {
     const Eigen::Vector2d position(p.x0[3], p.x0[4]);
     for (Eigen::VectorXd& r : p.x_ref) {
       r.setZero();
@@ -133,7 +133,7 @@ TEST(SqpStep, WarmStepsTowardsAFarGoalKeepTheRudderOffItsBounds) {
     Eigen::VectorXd next(6);
     plant.Step(p.x0.data(), p.u_prev.data(), next.data());
     p.x0 = next;
-    if (step >= 5) max_rudder = std::max(max_rudder, std::abs(p.u_prev[1]));
+    if (step >= 50) max_rudder = std::max(max_rudder, std::abs(p.u_prev[1]));
   }
   EXPECT_LE(max_rudder, 0.1 * kRudder);
 }
