@@ -163,6 +163,13 @@ class _AuvEnv(_EnvBase):
         speed and heading), obstacle_jitter (m, each obstacle moved in x and y),
         initial_position_jitter (m), initial_heading_jitter (rad); the constructor's randomize
         dict gives defaults for every reset."""
+        drawn = self._draw_episode(seed, options)
+        self.sim.reset(self.episode_seed)
+        return self._begin_episode(drawn)
+
+    def _draw_episode(self, seed, options):
+        """The first half of reset: the episode's seed and world (a new Simulation when the world
+        is randomised); the simulation is then reset with self.episode_seed."""
         if seed is not None or self._rng is None:
             self._rng = np.random.default_rng(self._base_world.seed if seed is None else seed)
         if _gym is not None:
@@ -172,7 +179,10 @@ class _AuvEnv(_EnvBase):
         if world is not self.world:
             self.world = world
             self.sim = Simulation(world, duration=self._duration)
-        self.sim.reset(self.episode_seed)
+        return drawn
+
+    def _begin_episode(self, drawn):
+        """The second half of reset, after the simulation's: (observation, info)."""
         self._constants = self._episode_constants()
         batch = _auvsim._observe([self.sim])
         self._memory = self._initial_memory(batch)
@@ -468,11 +478,19 @@ class VectorEnv:
         if ended.size:
             info["final_observation"] = [None] * self.num_envs
             info["final_info"] = [None] * self.num_envs
+            # Auto-reset as env.reset() would, with the simulations' resets (the costly part: a
+            # new plant) in the pool's threads rather than one after another.
+            drawn = {}
             for i in ended:
                 env = self.envs[i]
                 info["final_observation"][i] = obs[i].copy()
                 info["final_info"][i] = env._info()
-                obs[i], _ = env.reset()
+                drawn[i] = env._draw_episode(None, None)
+            self._stepper.reset([self.envs[i].sim for i in ended],
+                                [self.envs[i].episode_seed for i in ended])
+            for i in ended:
+                env = self.envs[i]
+                obs[i], _ = env._begin_episode(drawn[i])
                 # The new episode's row: its simulation (a randomised world makes a new one),
                 # constants and memory.
                 self._sims[i] = env.sim

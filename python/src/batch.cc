@@ -174,6 +174,42 @@ class BatchStepper {
     }
     return Observe(sims);
   }
+  // Resets sims[i] with seeds[i] (Simulation::Reset builds a new plant: milliseconds, so
+  // VectorEnv's auto-resets are worth spreading over the threads too).
+  void Reset(const std::vector<PySimulation*>& sims, const std::vector<unsigned>& seeds) {
+    const auto n = static_cast<py::ssize_t>(sims.size());
+    if (seeds.size() != sims.size()) {
+      throw py::value_error("reset: " + std::to_string(sims.size()) + " simulations but " +
+                            std::to_string(seeds.size()) + " seeds");
+    }
+    if (std::set<PySimulation*>(sims.begin(), sims.end()).size() != sims.size()) {
+      throw py::value_error("reset: the same Simulation appears twice in the batch");
+    }
+    std::vector<std::unique_ptr<PySimulation::InUse>> in_use;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      in_use.push_back(std::make_unique<PySimulation::InUse>(
+          *sims[i], "reset: simulation " + std::to_string(i)));
+    }
+    std::vector<std::string> errors(n);
+    {
+      py::gil_scoped_release release;
+      std::atomic<py::ssize_t> next{0};
+      pool_.Run([&](int) {
+        for (py::ssize_t i = next++; i < n; i = next++) {
+          try {
+            sims[i]->sim().Reset(seeds[i]);
+          } catch (const std::exception& e) {
+            errors[i] = e.what();
+          }
+        }
+      });
+    }
+    for (py::ssize_t i = 0; i < n; ++i) {
+      if (!errors[i].empty()) {
+        throw std::runtime_error("reset: simulation " + std::to_string(i) + ": " + errors[i]);
+      }
+    }
+  }
   int threads() const { return pool_.threads(); }
 
  private:
@@ -188,7 +224,9 @@ void BindBatch(py::module_& m) {
       .def_property_readonly("threads", &BatchStepper::threads)
       .def("step", &BatchStepper::Step, py::arg("sims"), py::arg("commands"),
            "Steps sims[i] with commands[i] (shape (n, inputs)) in the pool's threads, GIL "
-           "released; returns the batched observation dict.");
+           "released; returns the batched observation dict.")
+      .def("reset", &BatchStepper::Reset, py::arg("sims"), py::arg("seeds"),
+           "Resets sims[i] with seeds[i] in the pool's threads, GIL released.");
   m.def(
       "_observe",
       [](const std::vector<PySimulation*>& sims) {
