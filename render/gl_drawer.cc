@@ -317,6 +317,17 @@ struct GlDrawer::Impl {
                 static_cast<float>(height));
     glBindVertexArray(overlay_vao);
     glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo);
+    // Uploads the 2-D points in `scratch` and draws them in `color`, or as the dark shadow copy.
+    const auto draw_scratch = [&](GLenum mode, bool as_shadow, float shadow_alpha,
+                                  const Color& color) {
+      glBufferData(GL_ARRAY_BUFFER, scratch.size() * sizeof(float), scratch.data(), GL_STREAM_DRAW);
+      if (as_shadow) {
+        glUniform4f(Uniform(overlay_program, "u_color"), 0, 0, 0, shadow_alpha);
+      } else {
+        glUniform4f(Uniform(overlay_program, "u_color"), color.r, color.g, color.b, color.a);
+      }
+      glDrawArrays(mode, 0, static_cast<GLsizei>(scratch.size() / 2));
+    };
     glLineWidth(scale);
     for (const OverlayLine& line : lines) {
       if (line.points.size() < 2) continue;
@@ -326,15 +337,7 @@ struct GlDrawer::Impl {
           scratch.push_back(static_cast<float>(p.x()) * scale + shadow);
           scratch.push_back(static_cast<float>(p.y()) * scale + shadow);
         }
-        glBufferData(GL_ARRAY_BUFFER, scratch.size() * sizeof(float), scratch.data(),
-                     GL_STREAM_DRAW);
-        if (shadow > 0) {
-          glUniform4f(Uniform(overlay_program, "u_color"), 0, 0, 0, 0.6f);
-        } else {
-          glUniform4f(Uniform(overlay_program, "u_color"), line.color.r, line.color.g, line.color.b,
-                      line.color.a);
-        }
-        glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(line.points.size()));
+        draw_scratch(GL_LINE_STRIP, shadow > 0, 0.6f, line.color);
       }
     }
     for (const OverlayText& item : items) {
@@ -352,15 +355,7 @@ struct GlDrawer::Impl {
             scratch.push_back((item.y + v[1]) * scale + shadow);
           }
         }
-        glBufferData(GL_ARRAY_BUFFER, scratch.size() * sizeof(float), scratch.data(),
-                     GL_STREAM_DRAW);
-        if (shadow > 0) {
-          glUniform4f(Uniform(overlay_program, "u_color"), 0, 0, 0, 0.8f);
-        } else {
-          glUniform4f(Uniform(overlay_program, "u_color"), item.color.r, item.color.g, item.color.b,
-                      item.color.a);
-        }
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scratch.size() / 2));
+        draw_scratch(GL_TRIANGLES, shadow > 0, 0.8f, item.color);
       }
     }
   }

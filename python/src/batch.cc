@@ -151,27 +151,9 @@ class BatchStepper {
                               std::to_string(k % inputs) + "] is not finite");
       }
     }
-    std::vector<std::string> errors(n);
-    {
-      py::gil_scoped_release release;
-      // Threads take the next simulation as they come free: steps differ in cost (clearance
-      // queries near obstacles, a fresh episode), and fixed halves left one thread waiting.
-      std::atomic<py::ssize_t> next{0};
-      pool_.Run([&](int) {
-        for (py::ssize_t i = next++; i < n; i = next++) {
-          try {
-            sims[i]->sim().Step(Eigen::Map<const Eigen::VectorXd>(c + i * inputs, inputs));
-          } catch (const std::exception& e) {
-            errors[i] = e.what();
-          }
-        }
-      });
-    }
-    for (py::ssize_t i = 0; i < n; ++i) {
-      if (!errors[i].empty()) {
-        throw std::runtime_error("step: simulation " + std::to_string(i) + ": " + errors[i]);
-      }
-    }
+    ForEach(n, "step", [&](py::ssize_t i) {
+      sims[i]->sim().Step(Eigen::Map<const Eigen::VectorXd>(c + i * inputs, inputs));
+    });
     return Observe(sims);
   }
   // Resets sims[i] with seeds[i] (Simulation::Reset builds a new plant: milliseconds, so
@@ -190,6 +172,16 @@ class BatchStepper {
       in_use.push_back(std::make_unique<PySimulation::InUse>(
           *sims[i], "reset: simulation " + std::to_string(i)));
     }
+    ForEach(n, "reset", [&](py::ssize_t i) { sims[i]->sim().Reset(seeds[i]); });
+  }
+  int threads() const { return pool_.threads(); }
+
+ private:
+  // job(i) for i = 0 .. n-1 in the pool's threads with the GIL released; the first failure is
+  // rethrown as "<what>: simulation i: ..." once all are done. Threads take the next index as
+  // they come free: steps differ in cost (clearance queries near obstacles, a fresh episode),
+  // and fixed halves left one thread waiting.
+  void ForEach(py::ssize_t n, const char* what, const std::function<void(py::ssize_t)>& job) {
     std::vector<std::string> errors(n);
     {
       py::gil_scoped_release release;
@@ -197,7 +189,7 @@ class BatchStepper {
       pool_.Run([&](int) {
         for (py::ssize_t i = next++; i < n; i = next++) {
           try {
-            sims[i]->sim().Reset(seeds[i]);
+            job(i);
           } catch (const std::exception& e) {
             errors[i] = e.what();
           }
@@ -206,13 +198,12 @@ class BatchStepper {
     }
     for (py::ssize_t i = 0; i < n; ++i) {
       if (!errors[i].empty()) {
-        throw std::runtime_error("reset: simulation " + std::to_string(i) + ": " + errors[i]);
+        throw std::runtime_error(std::string(what) + ": simulation " + std::to_string(i) + ": " +
+                                 errors[i]);
       }
     }
   }
-  int threads() const { return pool_.threads(); }
 
- private:
   ThreadPool pool_;
 };
 
