@@ -139,19 +139,24 @@ void Axes(const Range& x, const Range& y, bool equal_aspect, const char* x_label
 }
 
 // The corner of the plot box (x, y ranges; y up) that the fewest of `points` fall in, as
-// pllegend position flags, so the legend hides as little as possible.
+// pllegend position flags, so the legend hides as little as possible; a corner holding one of
+// `keep_clear` (the start and goal markers) is taken only when every corner holds one.
 PLINT EmptiestCorner(const std::vector<std::pair<double, double>>& points, double x0, double x1,
-                     double y0, double y1) {
+                     double y0, double y1,
+                     const std::vector<std::pair<double, double>>& keep_clear = {}) {
   const PLINT corners[4] = {PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_TOP | PL_POSITION_LEFT,
                             PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
                             PL_POSITION_BOTTOM | PL_POSITION_LEFT};
-  int counts[4] = {0, 0, 0, 0};
-  for (const auto& [x, y] : points) {
+  long counts[4] = {0, 0, 0, 0};
+  const auto count = [&](double x, double y, long weight) {
     const double fx = (x - x0) / (x1 - x0), fy = (y - y0) / (y1 - y0);
     const bool right = fx > 0.55, left = fx<0.45, top = fy> 0.65, bottom = fy < 0.35;
-    counts[0] += top && right, counts[1] += top && left;
-    counts[2] += bottom && right, counts[3] += bottom && left;
-  }
+    counts[0] += weight * (top && right), counts[1] += weight * (top && left);
+    counts[2] += weight * (bottom && right), counts[3] += weight * (bottom && left);
+  };
+  for (const auto& [x, y] : points) count(x, y, 1);
+  const long beyond_any_count = static_cast<long>(points.size()) + 1;
+  for (const auto& [x, y] : keep_clear) count(x, y, beyond_any_count);
   return corners[std::min_element(counts, counts + 4) - counts];
 }
 
@@ -464,8 +469,15 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
   const Range xp = x.Padded(), yp = y.Padded();
   Axes(xp, yp, true, "x (m)", "y (m)", title);
   DrawTopViewExtras(*runs.front().record, *runs.front().world, nullptr, nullptr, false);
-  std::vector<std::pair<double, double>> drawn;
+  std::vector<std::pair<double, double>> drawn, markers;
+  if (const auto& goal = runs.front().world->spec.mission.goal) {
+    markers.emplace_back(goal->position.x(), goal->position.y());
+  }
   for (const PlotRun& run : runs) {
+    if (!run.record->trajectory.states.empty()) {
+      const Vec3& start = run.record->trajectory.states.front().position;
+      markers.emplace_back(start.x(), start.y());
+    }
     for (const VehicleState& state : run.record->trajectory.states) {
       drawn.emplace_back(state.position.x(), state.position.y());
     }
@@ -518,7 +530,7 @@ void DrawTopView(const std::vector<PlotRun>& runs, const std::string& title) {
     }
   }
   // plenv with equal aspect widens one range beyond xp/yp; the box corners follow the data's.
-  Legend(labels, colors, styles, EmptiestCorner(drawn, xp.lo, xp.hi, yp.lo, yp.hi));
+  Legend(labels, colors, styles, EmptiestCorner(drawn, xp.lo, xp.hi, yp.lo, yp.hi, markers));
 }
 
 // Distance travelled along the path at each row (3-D arc length).
