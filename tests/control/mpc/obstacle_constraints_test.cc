@@ -127,13 +127,18 @@ TEST(ObstacleConstraints, MovingObstacleIsPredictedWithItsVelocity) {
   EXPECT_EQ(f.active[0].center, Vec3(18, 1, 0));
 }
 
+// A rock turned about every axis and stretched unevenly, so its pieces' axes are far from NED's.
+std::string TurnedRock() {
+  return "  - mesh: {file: " + std::string(AUVSIM_SOURCE_DIR) +
+         "/assets/rock_a.obj, position: [3, 0, 0], orientation: [0.3, -0.2, 0.9],"
+         " scale: [2.5, 1, 1.2]}\n";
+}
+
 // Mesh pieces reach the solvers' constraint function (ObstacleValue) oriented: every vertex of a
 // turned and tilted rock lies inside some constrained piece, in the 3-D model (oriented
 // ellipsoids) and in the horizontal one (their shadows).
 TEST(ObstacleConstraints, MeshPiecesEnterTheStageConstraintOriented) {
-  const std::string rock = "  - mesh: {file: " + std::string(AUVSIM_SOURCE_DIR) +
-                           "/assets/rock_a.obj, position: [3, 0, 0], orientation: [0.3, -0.2, 0.9],"
-                           " scale: [2.5, 1, 1.2]}\n";
+  const std::string rock = TurnedRock();
   for (const std::string model : {"3d", "horizontal"}) {
     const World world = Compile(rock, model);
     const Filled f = Fill(world, VehicleState{}, std::vector<Vec3>(kHorizon + 1, Vec3::Zero()));
@@ -161,9 +166,7 @@ TEST(ObstacleConstraints, MeshPiecesEnterTheStageConstraintOriented) {
 // solvers get: same centre and semi-axes, and an orientation giving the same ellipsoid (the
 // pieces' axes may form a left-handed frame; the recorded rotation is proper).
 TEST(ObstacleConstraints, RecordedMeshPiecesCarryTheirOrientation) {
-  const std::string rock = "  - mesh: {file: " + std::string(AUVSIM_SOURCE_DIR) +
-                           "/assets/rock_a.obj, position: [3, 0, 0], orientation: [0.3, -0.2, 0.9],"
-                           " scale: [2.5, 1, 1.2]}\n";
+  const std::string rock = TurnedRock();
   for (const std::string model : {"3d", "horizontal"}) {
     const World world = Compile(rock, model);
     const Filled f = Fill(world, VehicleState{}, std::vector<Vec3>(kHorizon + 1, Vec3::Zero()));
