@@ -19,6 +19,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -38,6 +39,42 @@ constexpr size_t kEndChecks = 4;         // motion checks per path state for the
 constexpr int kShortcutPasses = 8;       // shortcutting passes,
 constexpr unsigned kShortcutSteps = 25;  // of this many attempts each
 constexpr int kSmoothingRounds = 3;      // B-spline vertex averaging rounds at most
+
+// OMPL seeds every RNG it creates (the planner's, its samplers', the simplifier's) from one
+// process-wide seed generator, which RNG::setSeed resets. A search reseeds it and then creates
+// its RNGs, so two searches on different threads would interleave their draws from it and get
+// seeds that depend on thread timing. Searches therefore run one at a time in a process: the
+// seed alone decides the route, whichever thread plans (VectorEnv, Python threads).
+std::mutex& SearchMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// OMPL's messages pass through to its previous handler, but for the one RNG::setSeed prints when
+// it reseeds after the first search ("Random number generation already started ... will not lead
+// to deterministic sampling"): reseeding under SearchMutex is what makes searches deterministic.
+class ReseedQuietHandler : public ompl::msg::OutputHandler {
+ public:
+  explicit ReseedQuietHandler(ompl::msg::OutputHandler* next) : next_(next) {}
+  void log(const std::string& text, ompl::msg::LogLevel level, const char* filename,
+           int line) override {
+    if (text.rfind("Random number generation already started", 0) == 0) return;
+    if (next_) next_->log(text, level, filename, line);
+  }
+
+ private:
+  ompl::msg::OutputHandler* next_;
+};
+
+void InstallOmplLogging() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // OMPL informs on every solve; the run log carries what matters.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    static ReseedQuietHandler handler(ompl::msg::getOutputHandler());
+    ompl::msg::useOutputHandler(&handler);
+  });
+}
 
 struct Pose {
   double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
@@ -238,8 +275,7 @@ RoutePlanner::RoutePlanner(const World& world, double turning_radius, bool three
       radius_(turning_radius),
       three_d_(three_d),
       clearance_(world) {
-  // OMPL informs on every solve; the run log carries what matters.
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  InstallOmplLogging();
 }
 
 RoutePlanner::~RoutePlanner() = default;
@@ -272,7 +308,7 @@ double RoutePlanner::DisplacementRate(double slope) const {
 
 PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& goal,
                                const ObstacleStates& obstacles) const {
-  const auto started = std::chrono::steady_clock::now();
+  auto started = std::chrono::steady_clock::now();
   PlanOutcome out;
   const double margin = spec_.clearance_margin;
   const double route_z = start.z();
@@ -310,6 +346,9 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
     return out;
   }
 
+  const auto waiting = std::chrono::steady_clock::now();
+  const std::lock_guard<std::mutex> one_search_at_a_time(SearchMutex());
+  started += std::chrono::steady_clock::now() - waiting;  // neither the time nor the cap counts it
   ompl::RNG::setSeed(spec_.seed);
   auto dubins = std::make_shared<ob::DubinsStateSpace>(radius_);
   ob::RealVectorBounds xy(2);

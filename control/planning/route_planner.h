@@ -23,7 +23,9 @@
 // termination-condition evaluation per iteration: an RRT* sample or a LazyPRM*
 // roadmap step); `time_budget` is a wall-clock safety cap only, and a
 // search it cuts short is reported (`time_capped`) because its route then depends on the
-// machine. OMPL's RNG is seeded with `seed` before every search. "prm_star" is OMPL's LazyPRM*
+// machine. OMPL's RNG is seeded with `seed` before every search, and searches in one process run
+// one at a time (OMPL's seed generator is process-wide), so concurrent plans on other threads do
+// not change a route; planning_ms and the cap leave out the wait. "prm_star" is OMPL's LazyPRM*
 // (PRM*'s asymptotically optimal roadmap with lazy edge checks): OMPL's PRM* checks for a
 // solution on a second thread, which makes the roadmap it stops with depend on timing.
 //

@@ -8,6 +8,8 @@
 
 #include <random>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "control/planning/turning_radius.h"
 #include "engine/collision/hull_clearance.h"
@@ -103,6 +105,32 @@ TEST(RoutePlanner, SameSeedSameRouteOtherSeedOtherRoute) {
   const PlanOutcome c = PlanWorld(other, 4.0);
   ASSERT_TRUE(c.found);
   EXPECT_NE(c.route.length(), a.route.length());
+}
+
+// OMPL's seed generator is process-wide: plans on other threads at the same time must not change
+// a route (VectorEnv steps planning worlds in threads).
+TEST(RoutePlanner, ConcurrentPlansGiveTheRoutesOfPlansOneAfterAnother) {
+  World pillar = Load("pillar_wall");
+  World u_barrier = Load("u_barrier");
+  const std::vector<const World*> worlds = {&pillar, &u_barrier, &pillar, &u_barrier};
+  std::vector<std::vector<RoutePose>> alone;
+  for (const World* w : worlds) alone.push_back(PlanWorld(*w, 4.0).route.poses());
+  for (int round = 0; round < 3; ++round) {
+    std::vector<std::vector<RoutePose>> together(worlds.size());
+    std::vector<std::thread> threads;
+    for (size_t i = 0; i < worlds.size(); ++i) {
+      threads.emplace_back([&, i] { together[i] = PlanWorld(*worlds[i], 4.0).route.poses(); });
+    }
+    for (std::thread& t : threads) t.join();
+    for (size_t i = 0; i < worlds.size(); ++i) {
+      ASSERT_FALSE(alone[i].empty()) << i;
+      ASSERT_EQ(together[i].size(), alone[i].size()) << "plan " << i << ", round " << round;
+      for (size_t k = 0; k < alone[i].size(); ++k) {
+        ASSERT_EQ(together[i][k].position, alone[i][k].position) << i << " pose " << k;
+        ASSERT_EQ(together[i][k].heading, alone[i][k].heading) << i << " pose " << k;
+      }
+    }
+  }
 }
 
 TEST(RoutePlanner, EnclosedGoalGivesAReasonNotARoute) {
