@@ -71,9 +71,7 @@ _EnvBase = _gym.Env if _gym is not None else object
 def _to_body(euler, v):
     """NED vectors v (n, ..., 3) into the body frames of attitudes euler (n, 3): R^T v with
     R = Rz(psi) Ry(theta) Rx(phi)."""
-    phi, theta, psi = euler[:, 0], euler[:, 1], euler[:, 2]
-    cf, sf, ct, st, cp, sp = np.cos(phi), np.sin(phi), np.cos(theta), np.sin(theta), \
-        np.cos(psi), np.sin(psi)
+    (cf, ct, cp), (sf, st, sp) = np.cos(euler).T, np.sin(euler).T
     r = np.empty((euler.shape[0], 3, 3))
     r[:, 0, 0] = cp * ct
     r[:, 0, 1] = cp * st * sf - sp * cf
@@ -292,37 +290,43 @@ class AvoidanceEnv(_AuvEnv):
     def _evaluate(cls, batch, consts, memory):
         m = batch["measured_state"]
         n = m.shape[0]
-        obs = np.empty((n, 14 + 4 * cls.K), dtype=np.float64)
+        obstacles = batch["obstacles"]  # (n, K_all, 3), NaN padded
+        count = obstacles.shape[1]
+        # The goal vector and every obstacle's centre vector, changed to the body frame at once
+        # (VectorEnv's step spends its Python share here: one call instead of two).
+        rel = np.empty((n, 1 + count, 3))
+        np.subtract(consts["goal"], m[:, 0:3], out=rel[:, 0])
+        np.subtract(obstacles, m[:, None, 0:3], out=rel[:, 1:])
+        body = _to_body(m[:, 3:6], rel)
+        obs = np.empty((n, 14 + 4 * cls.K), dtype=np.float32)
         obs[:, 0:6] = m[:, 6:12]
         obs[:, 6:9] = m[:, 3:6]
-        to_goal = consts["goal"] - m[:, 0:3]
-        obs[:, 9:12] = _to_body(m[:, 3:6], to_goal)
-        obs[:, 12] = np.linalg.norm(to_goal, axis=1)
-        obs[:, 13] = np.clip(batch["clearance"], -1.0, cls.FAR)
-        obstacles = batch["obstacles"]  # (n, K_all, 3), NaN padded
-        feats = np.tile(np.array([0.0, 0.0, 0.0, cls.FAR]), (n, cls.K))
-        if obstacles.shape[1]:
-            rel = obstacles - m[:, None, 0:3]
-            sizes = consts["sizes"]
-            rng = np.linalg.norm(rel, axis=2) - sizes[:, : obstacles.shape[1]]
-            rng = np.where(np.isfinite(rng), rng, np.inf)
-            order = np.argsort(rng, axis=1)[:, : cls.K]
-            picked_rel = np.take_along_axis(rel, order[:, :, None], axis=1)
-            picked_rng = np.take_along_axis(rng, order, axis=1)
-            body = _to_body(m[:, 3:6], np.nan_to_num(picked_rel))
-            k = order.shape[1]
-            block = np.concatenate([body, np.minimum(picked_rng, cls.FAR)[:, :, None]], axis=2)
-            block[~np.isfinite(picked_rng)] = [0.0, 0.0, 0.0, cls.FAR]
-            feats[:, : 4 * k] = block.reshape(n, 4 * k)
-        obs[:, 14:] = feats
+        obs[:, 9:12] = body[:, 0]
+        obs[:, 12] = np.sqrt(np.einsum("ni,ni->n", rel[:, 0], rel[:, 0]))
+        # np.minimum / np.maximum: np.clip's argument checks cost more than the clipping here.
+        obs[:, 13] = np.minimum(np.maximum(batch["clearance"], -1.0), cls.FAR)
+        feats = obs[:, 14:].reshape(n, cls.K, 4)
+        feats[:] = (0.0, 0.0, 0.0, cls.FAR)
+        if count:
+            rel_o = rel[:, 1:]
+            rng = np.sqrt(np.einsum("nki,nki->nk", rel_o, rel_o)) - consts["sizes"][:, :count]
+            rng[~np.isfinite(rng)] = np.inf
+            k = min(cls.K, count)
+            order = np.argsort(rng, axis=1)[:, :k]
+            rows = np.arange(n)[:, None]
+            picked_rng = rng[rows, order]
+            present = np.isfinite(picked_rng)
+            picked = feats[:, :k]
+            picked[..., 0:3] = np.where(present[..., None], body[:, 1:][rows, order], 0.0)
+            picked[..., 3] = np.where(present, np.minimum(picked_rng, cls.FAR), cls.FAR)
         distance = np.linalg.norm(consts["goal"] - batch["state"][:, 0:3], axis=1)
         terminated, truncated = _ended(batch, consts["duration"])
         clearance = batch["clearance"]
         reward = memory["distance"] - distance
-        reward -= 0.5 * np.clip(cls.SAFE - clearance, 0.0, cls.SAFE)
+        reward -= 0.5 * np.minimum(np.maximum(cls.SAFE - clearance, 0.0), cls.SAFE)
         reward -= 50.0 * batch["collided"]
         reward += 50.0 * batch["goal_reached"]
-        return obs.astype(np.float32), reward, terminated, truncated, {"distance": distance}
+        return obs, reward, terminated, truncated, {"distance": distance}
 
 
 class TrackingEnv(_AuvEnv):
