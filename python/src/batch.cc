@@ -19,7 +19,9 @@ namespace {
 
 // A fixed pool: Run(job) calls job(k) for k = 0 .. threads-1, k = 0 on the calling thread, and
 // returns when all are done. Threads are kept between calls: starting them per step would cost
-// about as much as stepping a small batch.
+// about as much as stepping a small batch. Both waits spin for up to kSpin before they sleep:
+// a batch step takes about a millisecond and VectorEnv calls the next one a fraction of a
+// millisecond later, while waking a sleeping thread costs tens of microseconds each way.
 class ThreadPool {
  public:
   explicit ThreadPool(int threads) {
@@ -28,7 +30,7 @@ class ThreadPool {
   ~ThreadPool() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
+      stop_.store(true);
     }
     start_.notify_all();
     for (std::thread& t : workers_) t.join();
@@ -39,31 +41,49 @@ class ThreadPool {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       job_ = &job;
-      pending_ = static_cast<int>(workers_.size());
-      ++generation_;
+      pending_.store(static_cast<int>(workers_.size()));
+      generation_.fetch_add(1);
     }
     start_.notify_all();
     job(0);
-    std::unique_lock<std::mutex> lock(mutex_);
-    finished_.wait(lock, [this] { return pending_ == 0; });
-    job_ = nullptr;
+    auto all_done = [this] { return pending_.load() == 0; };
+    if (!SpinUntil(all_done)) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      finished_.wait(lock, all_done);
+    }
   }
 
  private:
+  static constexpr std::chrono::microseconds kSpin{200};
+
+  template <class Predicate>
+  static bool SpinUntil(const Predicate& ready) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    do {
+      for (int k = 0; k < 64; ++k) {
+        if (ready()) return true;
+      }
+    } while (std::chrono::steady_clock::now() < until);
+    return ready();
+  }
+
   void Work(int index) {
     long seen = 0;
+    auto started = [&] { return stop_.load() || generation_.load() != seen; };
     for (;;) {
-      const std::function<void(int)>* job = nullptr;
-      {
+      if (!SpinUntil(started)) {
         std::unique_lock<std::mutex> lock(mutex_);
-        start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-        if (stop_) return;
-        seen = generation_;
-        job = job_;
+        start_.wait(lock, started);
       }
-      (*job)(index);
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) finished_.notify_one();
+      if (stop_.load()) return;
+      seen = generation_.load();
+      (*job_)(index);  // job_ is written before generation_ is advanced (sequentially consistent)
+      if (pending_.fetch_sub(1) == 1) {
+        // Under the lock: Run checks pending_ and starts waiting while holding it, so the
+        // notification cannot fall between the two.
+        std::lock_guard<std::mutex> lock(mutex_);
+        finished_.notify_one();
+      }
     }
   }
 
@@ -71,9 +91,9 @@ class ThreadPool {
   std::mutex mutex_;
   std::condition_variable start_, finished_;
   const std::function<void(int)>* job_ = nullptr;
-  long generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<long> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
 };
 
 py::dict Observe(const std::vector<PySimulation*>& sims) {
