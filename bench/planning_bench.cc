@@ -1,7 +1,7 @@
-// Route planning (control/planning/route_planner.h) on the planning worlds: the time of one
-// Plan() from the vehicle's initial pose around the world's obstacles, the route's length over
-// the straight line, and the closed loop's real-time factor with the planner against the same
-// scene's MPC without it (the `_no_planner` twin).
+// Route planning (control/planning/route_planner.h) on the planning worlds: the time of the
+// controller's first plan (the run's planning_ms.first) from the vehicle's initial pose, the
+// route's length over the straight line, and the closed loop's real-time factor with the planner
+// against the same scene's MPC without it (the `_no_planner` twin).
 //   build/bench/planning_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 //   (add --benchmark_counters_tabular=true for a table)
 // (medians reported). Targets (issue 16): planning <= 100 ms per world with the default planner;
@@ -10,11 +10,10 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <map>
 #include <string>
 
 #include "control/mpc/mpc_controller.h"
-#include "control/planning/route_planner.h"
-#include "control/planning/turning_radius.h"
 #include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
 
@@ -26,26 +25,25 @@ World LoadPlanningWorld(const std::string& name) {
       LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/worlds/planning/" + name + ".yaml"));
 }
 
-// One search per iteration with the steady full-rudder turn radius (the radius the route
-// follower starts from; the controller's yaw-rate bound can only widen it).
+// The controller's first plan, as a run makes it (the route follower's Dubins radius, 3-D where
+// the prediction model has depth, from the first control period's measured pose), one per
+// iteration; the figures are the run's own planner metrics.
 void Plan(benchmark::State& state, const std::string& name) {
   const World world = LoadPlanningWorld(name);
-  const InitialStateSpec& initial = world.spec.vehicle.initial;
-  const RoutePlanner planner(world, MeasureSteadyTurn(world.spec).radius, false);
-  const ObstacleStates obstacles = RoutePlanner::StaticObstacles(world);
-  PlanOutcome out;
+  std::map<std::string, double> planner;
   for (auto _ : state) {
-    out = planner.Plan(Vec3(initial.x, initial.y, initial.z), initial.psi,
-                       world.spec.mission.goal->position, obstacles);
+    Simulation simulation(world, MakeMpcController(world));
+    simulation.AdvanceTo(world.spec.controller.period);
+    planner = simulation.Finish().controller_metrics.at("planner");
   }
-  state.counters["planning_ms"] = out.planning_ms;
-  state.counters["found"] = out.found ? 1.0 : 0.0;
-  state.counters["iterations"] = static_cast<double>(out.iterations);
-  state.counters["time_capped"] = out.time_capped ? 1.0 : 0.0;
-  if (out.found) {
-    state.counters["route_m"] = out.route.length();
-    state.counters["length_ratio"] = out.route.length() / out.straight_line_m;
-    state.counters["route_min_clearance_m"] = out.route_min_clearance_m;
+  state.counters["planning_ms"] = planner.at("planning_ms.first");
+  state.counters["found"] = planner.at("route_found");
+  state.counters["iterations"] = planner.at("iterations");
+  state.counters["time_capped"] = planner.at("time_capped");
+  if (planner.at("route_found") > 0.0) {
+    state.counters["route_m"] = planner.at("route_length_m");
+    state.counters["length_ratio"] = planner.at("length_ratio");
+    state.counters["route_min_clearance_m"] = planner.at("route_min_clearance_m");
   }
 }
 
@@ -74,13 +72,13 @@ void ClosedLoop(benchmark::State& state, const std::string& name) {
 }
 
 void RegisterAll() {
-  for (const char* name : {"pillar_wall", "u_barrier", "no_route"}) {
+  for (const char* name : {"pillar_wall", "u_barrier", "harbour", "wreck_pass", "no_route"}) {
     benchmark::RegisterBenchmark((std::string("Plan/") + name).c_str(), Plan, std::string(name))
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
   }
   // no_route has no closed loop to compare: its mission ends at t = 0.
-  for (const char* name : {"pillar_wall", "u_barrier"}) {
+  for (const char* name : {"pillar_wall", "u_barrier", "harbour", "wreck_pass"}) {
     benchmark::RegisterBenchmark((std::string("ClosedLoop/") + name).c_str(), ClosedLoop,
                                  std::string(name))
         ->Unit(benchmark::kSecond)
