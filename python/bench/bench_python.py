@@ -6,8 +6,10 @@
      control periods stepped from C++ (auvsim._auvsim._time_cpp_steps), per call.
   2. Open loop, 60 s at 200 Hz physics / 10 Hz control (worlds/remus_straight.yaml): real-time
      factor of a Python step loop against `auvsim run --no-render` (metrics.json's figure).
-  3. VectorEnv of 64 avoid-static-c envs: steps per second with 2 threads against 1, and how
-     the time splits between the C++ batch step and the rest of VectorEnv.step (Python).
+  3. VectorEnv of 64 avoid-static-c envs: steps per second with 2 threads against 1 (runs in
+     turns, the median of the turns' ratios), how the time splits between the C++ batch
+     step and the rest of VectorEnv.step (Python), and the machine's own ceiling: two
+     independent 1-thread processes at once against one alone.
   4. The same 60 s open-loop run as a pure-numpy RK4 of Prestero's model (below, what a Python
      user would otherwise write): its wall time against auvsim's Python loop.
 Timings are never asserted anywhere; they are printed.
@@ -15,6 +17,7 @@ Timings are never asserted anywhere; they are printed.
 import argparse
 import json
 import math
+import multiprocessing
 import os
 import pathlib
 import statistics
@@ -108,14 +111,23 @@ class _TimedStepper:
         return batch
 
 
-def vector_steps_per_second(n, threads, steps, repeats):
-    """(env steps per wall second, per CPU second, wall seconds of the batch step per run)."""
-    vec = auvsim.VectorEnv(n, "avoid-static-c", threads=threads, max_episode_seconds=30.0)
-    vec._stepper = stepper = _TimedStepper(vec._stepper)
+def vector_scaling(n, steps, repeats):
+    """VectorEnv(n) on 1 thread and on 2, measured in turns (1, 2, 1, 2, ...) so that a slow
+    spell of the machine (other virtual machines on the host) falls on both alike. Returns per
+    thread count the medians of (env steps per wall second, per CPU second, wall seconds of the
+    batch step, wall seconds of the run), and the median of the turns' 2-thread / 1-thread
+    ratios of steps per second."""
+    vecs, steppers = {}, {}
+    for threads in (1, 2):
+        vecs[threads] = vec = auvsim.VectorEnv(n, "avoid-static-c", threads=threads,
+                                               max_episode_seconds=30.0)
+        vec._stepper = steppers[threads] = _TimedStepper(vec._stepper)
     rng = np.random.default_rng(0)
-    actions = rng.uniform(vec.action_space.low, vec.action_space.high, size=(steps,) + vec.action_space.shape)
+    space = vecs[1].action_space
+    actions = rng.uniform(space.low, space.high, size=(steps,) + space.shape)
 
-    def once():
+    def once(threads):
+        vec, stepper = vecs[threads], steppers[threads]
         vec.reset(seed=0)
         stepper.seconds = 0.0
         start, cpu = time.perf_counter(), time.process_time()
@@ -124,8 +136,52 @@ def vector_steps_per_second(n, threads, steps, repeats):
         wall, cpu = time.perf_counter() - start, time.process_time() - cpu
         return n * steps / wall, n * steps / cpu, stepper.seconds, wall
 
-    runs = [once() for _ in range(repeats)]
-    return tuple(statistics.median(r[i] for r in runs) for i in range(4))
+    runs = {1: [], 2: []}
+    for _ in range(repeats):
+        for threads in (1, 2):
+            runs[threads].append(once(threads))
+    medians = {t: tuple(statistics.median(r[i] for r in runs[t]) for i in range(4)) for t in runs}
+    ratio = statistics.median(b[0] / a[0] for a, b in zip(runs[1], runs[2]))
+    return medians, ratio, [b[0] / a[0] for a, b in zip(runs[1], runs[2])]
+
+
+def _one_thread_rate(n, steps, queue):
+    """Child process of two_process_ceiling: env steps per second of a 1-thread VectorEnv(n)."""
+    vec = auvsim.VectorEnv(n, "avoid-static-c", threads=1, max_episode_seconds=30.0)
+    actions = np.random.default_rng(0).uniform(vec.action_space.low, vec.action_space.high,
+                                              size=(steps,) + vec.action_space.shape)
+    vec.reset(seed=0)
+    vec.step(actions[0])  # warm
+    vec.reset(seed=0)
+    start = time.perf_counter()
+    for k in range(steps):
+        vec.step(actions[k])
+    queue.put(n * steps / (time.perf_counter() - start))
+
+
+def two_process_ceiling(n, steps, repeats):
+    """What the machine itself gives two busy processes: two independent 1-thread
+    VectorEnv(n) processes at once, their summed steps per second over one process alone
+    (turns of alone, then two at once; the median of the turns' ratios). No thread pool can
+    scale past it; on a virtual machine it moves with the host's load."""
+    context = multiprocessing.get_context("fork")
+
+    def rates(count):
+        queue = context.Queue()
+        procs = [context.Process(target=_one_thread_rate, args=(n, steps, queue))
+                 for _ in range(count)]
+        for p in procs:
+            p.start()
+        out = [queue.get() for _ in procs]
+        for p in procs:
+            p.join()
+        return sum(out)
+
+    ratios = []
+    for _ in range(repeats):
+        alone = rates(1)
+        ratios.append(rates(2) / alone)
+    return statistics.median(ratios), ratios
 
 
 # ------------------------------------------------------------------ 4. numpy RK4 of Prestero
@@ -234,10 +290,13 @@ def main():
           f"ratio {rtf_py / rtf_cli:.2f}")
 
     steps = 20 if args.quick else 100
-    one, one_cpu, one_batch, one_wall = vector_steps_per_second(64, 1, steps, max(1, repeats // 2))
-    two, two_cpu, two_batch, _ = vector_steps_per_second(64, 2, steps, max(1, repeats // 2))
-    print(f"3. VectorEnv(64, 'avoid-static-c'), {steps} steps, median of {max(1, repeats // 2)}:\n"
-          f"   1 thread {one:.0f} env steps/s, 2 threads {two:.0f} env steps/s: {two / one:.2f}x\n"
+    turns = repeats
+    medians, ratio, ratios = vector_scaling(64, steps, turns)
+    one, one_cpu, one_batch, one_wall = medians[1]
+    two, two_cpu, two_batch, _ = medians[2]
+    print(f"3. VectorEnv(64, 'avoid-static-c'), {steps} steps, {turns} turns of 1 then 2 threads:\n"
+          f"   1 thread {one:.0f} env steps/s, 2 threads {two:.0f} env steps/s (medians); "
+          f"2 / 1 threads per turn {' '.join(f'{r:.2f}' for r in ratios)}: median {ratio:.2f}x\n"
           f"   per CPU second (process time, all threads): 1 thread {one_cpu:.0f}, 2 threads "
           f"{two_cpu:.0f} ({two_cpu / one_cpu:.2f}: what the second thread costs in overhead);\n"
           f"   the C++ batch step alone: {one_batch:.3f} s on 1 thread, {two_batch:.3f} s on 2 "
@@ -246,6 +305,9 @@ def main():
           f"1-thread step;\n"
           f"   the wall-clock gain needs a free second core: other sessions' processes share it "
           f"(the kernel's autogroups split the cores between sessions)")
+    ceiling, ceilings = two_process_ceiling(64, steps, turns)
+    print(f"   the machine's ceiling, two 1-thread processes at once over one alone: per turn "
+          f"{' '.join(f'{r:.2f}' for r in ceilings)}: median {ceiling:.2f}x")
 
     world = auvsim.load_world(STRAIGHT, {"mission.duration": 60})
     seconds = 5.0 if args.quick else 60.0
