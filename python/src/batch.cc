@@ -63,6 +63,7 @@ class ThreadPool {
       for (int k = 0; k < 64; ++k) {
         if (ready()) return true;
       }
+      std::this_thread::yield();  // a busy machine's other threads get the core meanwhile
     } while (std::chrono::steady_clock::now() < until);
     return ready();
   }
