@@ -69,7 +69,7 @@ _EnvBase = _gym.Env if _gym is not None else object
 
 
 def _to_body(euler, v):
-    """NED vectors v (n, ..., 3) into the body frames of attitudes euler (n, 3): R^T v with
+    """NED vectors v (n, 3) into the body frames of attitudes euler (n, 3): R^T v with
     R = Rz(psi) Ry(theta) Rx(phi)."""
     (cf, ct, cp), (sf, st, sp) = np.cos(euler).T, np.sin(euler).T
     r = np.empty((euler.shape[0], 3, 3))
@@ -82,9 +82,7 @@ def _to_body(euler, v):
     r[:, 2, 0] = -st
     r[:, 2, 1] = ct * sf
     r[:, 2, 2] = ct * cf
-    if v.ndim == 2:
-        return np.einsum("nji,nj->ni", r, v)
-    return np.einsum("nji,nkj->nki", r, v)
+    return np.einsum("nji,nj->ni", r, v)
 
 
 class _AuvEnv(_EnvBase):
@@ -182,9 +180,10 @@ class _AuvEnv(_EnvBase):
     def _begin_episode(self, drawn):
         """The second half of reset, after the simulation's: (observation, info)."""
         self._constants = self._episode_constants()
-        batch = _auvsim._observe([self.sim])
-        self._memory = self._initial_memory(batch)
-        obs = self._evaluate(batch, _stack([self._constants]), self._memory_batch())[0][0]
+        self._memory = self._initial_memory(_auvsim._observe([self.sim]))
+        consts, memory = _stack([self._constants]), self._memory_batch()
+        batch = _auvsim._observe([self.sim], *self._native_terms(consts, memory))
+        obs = self._evaluate(batch, consts, memory)[0][0]
         self._over = False
         info = {"episode_seed": self.episode_seed, "time": self.sim.time}
         info.update(drawn)
@@ -199,12 +198,18 @@ class _AuvEnv(_EnvBase):
             raise ValueError(f"step(action): expected shape {self.action_space.shape}, "
                              f"got {action.shape}")
         self.sim.step(action)
-        batch = _auvsim._observe([self.sim])
-        obs, reward, terminated, truncated, memory = self._evaluate(
-            batch, _stack([self._constants]), self._memory_batch())
+        consts, memory = _stack([self._constants]), self._memory_batch()
+        batch = _auvsim._observe([self.sim], *self._native_terms(consts, memory))
+        obs, reward, terminated, truncated, memory = self._evaluate(batch, consts, memory)
         self._memory = {k: v[0] for k, v in memory.items()}
         self._over = bool(terminated[0] or truncated[0])
         return obs[0], float(reward[0]), bool(terminated[0]), bool(truncated[0]), self._info()
+
+    @classmethod
+    def _native_terms(cls, consts, memory):
+        """(avoidance, previous_distance) for _auvsim's step / _observe: what lets C++ compute
+        the observation, reward and flags (None, None: _evaluate computes them from the batch)."""
+        return None, None
 
     def _memory_batch(self):
         return {k: np.array([v]) for k, v in self._memory.items()}
@@ -264,9 +269,9 @@ class AvoidanceEnv(_AuvEnv):
       (or max_episode_seconds) used up.
     """
 
-    K = 3
-    FAR = 50.0
-    SAFE = 1.0
+    K = _auvsim.AVOIDANCE_NEAREST
+    FAR = _auvsim.AVOIDANCE_FAR
+    SAFE = _auvsim.AVOIDANCE_SAFE
 
     def __init__(self, world, **kwargs):
         super().__init__(world, **kwargs)
@@ -287,46 +292,15 @@ class AvoidanceEnv(_AuvEnv):
         return {"distance": float(np.linalg.norm(self._constants["goal"] - batch["state"][0, :3]))}
 
     @classmethod
+    def _native_terms(cls, consts, memory):
+        return consts, memory["distance"]
+
+    @classmethod
     def _evaluate(cls, batch, consts, memory):
-        m = batch["measured_state"]
-        n = m.shape[0]
-        obstacles = batch["obstacles"]  # (n, K_all, 3), NaN padded
-        count = obstacles.shape[1]
-        # The goal vector and every obstacle's centre vector, changed to the body frame at once
-        # (VectorEnv's step spends its Python share here: one call instead of two).
-        rel = np.empty((n, 1 + count, 3))
-        np.subtract(consts["goal"], m[:, 0:3], out=rel[:, 0])
-        np.subtract(obstacles, m[:, None, 0:3], out=rel[:, 1:])
-        body = _to_body(m[:, 3:6], rel)
-        obs = np.empty((n, 14 + 4 * cls.K), dtype=np.float32)
-        obs[:, 0:6] = m[:, 6:12]
-        obs[:, 6:9] = m[:, 3:6]
-        obs[:, 9:12] = body[:, 0]
-        obs[:, 12] = np.sqrt(np.einsum("ni,ni->n", rel[:, 0], rel[:, 0]))
-        # np.minimum / np.maximum: np.clip's argument checks cost more than the clipping here.
-        obs[:, 13] = np.minimum(np.maximum(batch["clearance"], -1.0), cls.FAR)
-        feats = obs[:, 14:].reshape(n, cls.K, 4)
-        feats[:] = (0.0, 0.0, 0.0, cls.FAR)
-        if count:
-            rel_o = rel[:, 1:]
-            rng = np.sqrt(np.einsum("nki,nki->nk", rel_o, rel_o)) - consts["sizes"][:, :count]
-            rng[~np.isfinite(rng)] = np.inf
-            k = min(cls.K, count)
-            order = np.argsort(rng, axis=1)[:, :k]
-            rows = np.arange(n)[:, None]
-            picked_rng = rng[rows, order]
-            present = np.isfinite(picked_rng)
-            picked = feats[:, :k]
-            picked[..., 0:3] = np.where(present[..., None], body[:, 1:][rows, order], 0.0)
-            picked[..., 3] = np.where(present, np.minimum(picked_rng, cls.FAR), cls.FAR)
-        distance = np.linalg.norm(consts["goal"] - batch["state"][:, 0:3], axis=1)
-        terminated, truncated = _ended(batch, consts["duration"])
-        clearance = batch["clearance"]
-        reward = memory["distance"] - distance
-        reward -= 0.5 * np.minimum(np.maximum(cls.SAFE - clearance, 0.0), cls.SAFE)
-        reward -= 50.0 * batch["collided"]
-        reward += 50.0 * batch["goal_reached"]
-        return obs, reward, terminated, truncated, {"distance": distance}
+        # Computed by _auvsim (python/src/avoidance_terms.cc) as the batch was stepped or
+        # observed: in VectorEnv's threads, beside the steps.
+        return (batch["observation"], batch["reward"], batch["terminated"], batch["truncated"],
+                {"distance": batch["distance"]})
 
 
 class TrackingEnv(_AuvEnv):
@@ -472,7 +446,8 @@ class VectorEnv:
         if actions.shape != self.action_space.shape:
             raise ValueError(f"VectorEnv.step(actions): expected shape {self.action_space.shape}, "
                              f"got {actions.shape}")
-        batch = self._stepper.step(self._sims, actions)
+        batch = self._stepper.step(self._sims, actions,
+                                   *self._cls._native_terms(self._consts, self._memory))
         obs, reward, terminated, truncated, memory = self._cls._evaluate(
             batch, self._consts, self._memory)
         self._memory = memory

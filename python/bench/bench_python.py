@@ -99,14 +99,15 @@ def cli_rtf(repeats):
 # ------------------------------------------------------------------ 3. VectorEnv
 
 class _TimedStepper:
-    """VectorEnv's batch stepper with the wall time spent inside it (the C++ part of a step)."""
+    """VectorEnv's batch stepper with the wall time spent inside it (the C++ part of a step,
+    with AvoidanceEnv's observation and reward computed in its threads)."""
 
     def __init__(self, inner):
         self.inner, self.seconds = inner, 0.0
 
-    def step(self, sims, actions):
+    def step(self, sims, actions, *terms):
         start = time.perf_counter()
-        batch = self.inner.step(sims, actions)
+        batch = self.inner.step(sims, actions, *terms)
         self.seconds += time.perf_counter() - start
         return batch
 

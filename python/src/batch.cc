@@ -7,11 +7,13 @@
 #include <condition_variable>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include <pybind11/stl.h>
 
+#include "python/src/avoidance_terms.h"
 #include "python/src/py_simulation.h"
 
 namespace auvsim::python {
@@ -142,7 +144,8 @@ class BatchStepper {
   explicit BatchStepper(int threads)
       : pool_(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())) {}
 
-  py::dict Step(const std::vector<PySimulation*>& sims, py::handle commands_in) {
+  py::dict Step(const std::vector<PySimulation*>& sims, py::handle commands_in,
+                const std::optional<py::dict>& avoidance, py::handle previous_distance) {
     const auto n = static_cast<py::ssize_t>(sims.size());
     if (std::set<PySimulation*>(sims.begin(), sims.end()).size() != sims.size()) {
       throw py::value_error("step: the same Simulation appears twice in the batch");
@@ -172,10 +175,15 @@ class BatchStepper {
                               std::to_string(k % inputs) + "] is not finite");
       }
     }
+    std::optional<AvoidanceBatch> terms;
+    if (avoidance) terms.emplace(*avoidance, previous_distance, n);
     ForEach(n, "step", [&](py::ssize_t i) {
       sims[i]->sim().Step(Eigen::Map<const Eigen::VectorXd>(c + i * inputs, inputs));
+      if (terms) terms->Evaluate(i, sims[i]->sim());
     });
-    return Observe(sims);
+    py::dict out = Observe(sims);
+    if (terms) terms->Into(&out);
+    return out;
   }
   // Resets sims[i] with seeds[i] (Simulation::Reset builds a new plant: milliseconds, so
   // VectorEnv's auto-resets are worth spreading over the threads too).
@@ -235,19 +243,34 @@ void BindBatch(py::module_& m) {
       .def(py::init<int>(), py::arg("threads") = 0)
       .def_property_readonly("threads", &BatchStepper::threads)
       .def("step", &BatchStepper::Step, py::arg("sims"), py::arg("commands"),
+           py::arg("avoidance") = py::none(), py::arg("previous_distance") = py::none(),
            "Steps sims[i] with commands[i] (shape (n, inputs)) in the pool's threads, GIL "
-           "released; returns the batched observation dict.")
+           "released; returns the batched observation dict. With `avoidance` (AvoidanceEnv's "
+           "stacked episode constants) and `previous_distance`, the threads also compute "
+           "AvoidanceEnv's observation, reward and end flags (avoidance_terms.h).")
       .def("reset", &BatchStepper::Reset, py::arg("sims"), py::arg("seeds"),
            "Resets sims[i] with seeds[i] in the pool's threads, GIL released.");
   m.def(
       "_observe",
-      [](const std::vector<PySimulation*>& sims) {
+      [](const std::vector<PySimulation*>& sims, const std::optional<py::dict>& avoidance,
+         py::handle previous_distance) {
         std::vector<std::unique_ptr<PySimulation::InUse>> in_use;
         for (PySimulation* s : sims)
           in_use.push_back(std::make_unique<PySimulation::InUse>(*s, "observe"));
-        return Observe(sims);
+        py::dict out = Observe(sims);
+        if (avoidance) {
+          AvoidanceBatch terms(*avoidance, previous_distance,
+                               static_cast<py::ssize_t>(sims.size()));
+          for (size_t i = 0; i < sims.size(); ++i) terms.Evaluate(i, sims[i]->sim());
+          terms.Into(&out);
+        }
+        return out;
       },
-      py::arg("sims"));
+      py::arg("sims"), py::arg("avoidance") = py::none(),
+      py::arg("previous_distance") = py::none());
+  m.attr("AVOIDANCE_NEAREST") = AvoidanceTerms::kNearest;
+  m.attr("AVOIDANCE_FAR") = AvoidanceTerms::kFar;
+  m.attr("AVOIDANCE_SAFE") = AvoidanceTerms::kSafe;
   // For python/bench: the wall seconds of `count` Step(command) calls made from C++, the
   // baseline that Simulation.step's per-call overhead is measured against.
   m.def(

@@ -50,6 +50,49 @@ def test_observation_layout_is_as_documented():
     assert obs[14 + 3] == pytest.approx(np.hypot(14 - state[0], 12 - state[1]) - 2.0, rel=1e-4)
 
 
+def _reference_terms(state, measured, clearance, obstacles, goal, sizes, previous, collided,
+                     goal_reached):
+    """AvoidanceEnv's documented observation and reward, from the state, in plain numpy."""
+    phi, theta, psi = measured[3:6]
+    rz = np.array([[np.cos(psi), -np.sin(psi), 0], [np.sin(psi), np.cos(psi), 0], [0, 0, 1]])
+    ry = np.array([[np.cos(theta), 0, np.sin(theta)], [0, 1, 0], [-np.sin(theta), 0, np.cos(theta)]])
+    rx = np.array([[1, 0, 0], [0, np.cos(phi), -np.sin(phi)], [0, np.sin(phi), np.cos(phi)]])
+    body = (rz @ ry @ rx).T
+    to_goal = goal - measured[0:3]
+    obs = list(measured[6:12]) + list(measured[3:6]) + list(body @ to_goal)
+    obs += [np.linalg.norm(to_goal), min(max(clearance, -1.0), 50.0)]
+    ranges = [np.linalg.norm(p - measured[0:3]) - size for p, size in zip(obstacles, sizes)]
+    for j in list(np.argsort(ranges))[:3]:
+        obs += list(body @ (obstacles[j] - measured[0:3])) + [min(ranges[j], 50.0)]
+    obs += [0.0, 0.0, 0.0, 50.0] * ((26 - len(obs)) // 4)
+    distance = np.linalg.norm(goal - state[0:3])
+    reward = previous - distance - 0.5 * min(max(1.0 - clearance, 0.0), 1.0)
+    reward += -50.0 * collided + 50.0 * goal_reached
+    return np.array(obs), reward, distance
+
+
+@pytest.mark.parametrize("env_id", ["avoid-static-c", "avoid-dynamic-s1", "avoid-3d-c"])
+def test_observation_and_reward_match_a_numpy_reference(env_id):
+    env = envs.make(env_id)
+    env.reset(seed=2)
+    goal = env.world.goal
+    sizes = [max(o["radii"][0], o["radii"][1]) if "radii" in o else 0.0 for o in env.world.obstacles]
+    rng = np.random.default_rng(0)
+    previous = np.linalg.norm(goal - env.sim.state[0:3])
+    for _ in range(60):
+        obs, reward, terminated, truncated, _ = env.step(
+            rng.uniform(env.action_space.low, env.action_space.high))
+        sim = env.sim
+        positions = [o.position for o in sim.obstacles]
+        want, want_reward, previous = _reference_terms(
+            sim.state, sim.measured_state, sim.clearance, positions, goal, sizes, previous,
+            sim.collided, sim.goal_reached)
+        assert obs == pytest.approx(want.astype(np.float32), rel=1e-5, abs=1e-5)
+        assert reward == pytest.approx(want_reward, rel=1e-9, abs=1e-9)
+        if terminated or truncated:
+            break
+
+
 def test_terminated_on_collision():
     env = envs.AvoidanceEnv(STATIC_C, overrides={
         "obstacles": [{"cylinder": {"position": [6.0, 0.0, 5.0], "radii": [1.0, 1.0], "height": 10}}],
