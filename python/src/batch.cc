@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -207,21 +208,33 @@ class BatchStepper {
 
  private:
   // job(i) for i = 0 .. n-1 in the pool's threads with the GIL released; the first failure is
-  // rethrown as "<what>: simulation i: ..." once all are done. Threads take the next index as
-  // they come free: steps differ in cost (clearance queries near obstacles, a fresh episode),
-  // and fixed halves left one thread waiting.
+  // rethrown as "<what>: simulation i: ..." once all are done. Each thread owns a contiguous
+  // share of the batch, the same simulations every call, so their state stays in that core's
+  // caches (taking the next free index sent each simulation to either core, and scaled worse
+  // the larger the batch); a thread done with its share takes from the back of the others'
+  // shares, since steps differ in cost (clearance queries near obstacles, a fresh episode) and
+  // fixed halves alone left one thread waiting.
   void ForEach(py::ssize_t n, const char* what, const std::function<void(py::ssize_t)>& job) {
     std::vector<std::string> errors(n);
+    const int threads = pool_.threads();
+    std::vector<std::atomic<std::uint64_t>> shares(threads);  // [begin << 32 | end) each
+    for (int k = 0; k < threads; ++k) {
+      const std::uint64_t begin = n * k / threads, end = n * (k + 1) / threads;
+      shares[k].store(begin << 32 | end);
+    }
+    auto run = [&](py::ssize_t i) {
+      try {
+        job(i);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    };
     {
       py::gil_scoped_release release;
-      std::atomic<py::ssize_t> next{0};
-      pool_.Run([&](int) {
-        for (py::ssize_t i = next++; i < n; i = next++) {
-          try {
-            job(i);
-          } catch (const std::exception& e) {
-            errors[i] = e.what();
-          }
+      pool_.Run([&](int k) {
+        for (py::ssize_t i; (i = Take(shares[k], /*front=*/true)) >= 0;) run(i);
+        for (int d = 1; d < threads; ++d) {
+          for (py::ssize_t i; (i = Take(shares[(k + d) % threads], /*front=*/false)) >= 0;) run(i);
         }
       });
     }
@@ -229,6 +242,19 @@ class BatchStepper {
       if (!errors[i].empty()) {
         throw std::runtime_error(std::string(what) + ": simulation " + std::to_string(i) + ": " +
                                  errors[i]);
+      }
+    }
+  }
+
+  // The first (front) or last index of a share, removed from it; -1 when it is empty.
+  static py::ssize_t Take(std::atomic<std::uint64_t>& share, bool front) {
+    std::uint64_t range = share.load();
+    for (;;) {
+      const std::uint64_t begin = range >> 32, end = range & 0xffffffffu;
+      if (begin >= end) return -1;
+      const std::uint64_t taken = front ? (begin + 1) << 32 | end : begin << 32 | (end - 1);
+      if (share.compare_exchange_weak(range, taken)) {
+        return static_cast<py::ssize_t>(front ? begin : end - 1);
       }
     }
   }
