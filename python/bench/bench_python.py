@@ -301,9 +301,9 @@ def main():
           f"   per CPU second (process time, all threads): 1 thread {one_cpu:.0f}, 2 threads "
           f"{two_cpu:.0f} ({two_cpu / one_cpu:.2f}: what the second thread costs in overhead);\n"
           f"   the C++ batch step alone: {one_batch:.3f} s on 1 thread, {two_batch:.3f} s on 2 "
-          f"({one_batch / two_batch:.2f}x); the rest of VectorEnv.step (Python: rewards, "
-          f"observations, auto-resets) is {100 * (1 - one_batch / one_wall):.0f} % of a "
-          f"1-thread step;\n"
+          f"({one_batch / two_batch:.2f}x, AvoidanceEnv's observations and rewards included); "
+          f"the rest of VectorEnv.step (Python: its checks, info, auto-resets) is "
+          f"{100 * (1 - one_batch / one_wall):.1f} % of a 1-thread step;\n"
           f"   the wall-clock gain needs a free second core: other sessions' processes share it "
           f"(the kernel's autogroups split the cores between sessions)")
     ceiling, ceilings = two_process_ceiling(64, steps, turns)
