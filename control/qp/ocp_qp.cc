@@ -70,7 +70,8 @@ std::string ValidateOcpQp(const OcpQp& qp) {
   for (int k = 0; k <= n; ++k) {
     const OcpQpStage& s = qp.stages[k];
     const int nu = s.nu(), rows = s.rows();
-    auto bad = [&](const char* what, const Eigen::MatrixXd& m, int r, int c) {
+    // Generic: the vectors are checked as they are, not copied into matrices.
+    auto bad = [&](const char* what, const auto& m, int r, int c) {
       if (m.rows() != r || m.cols() != c) {
         err << "stage " << k << ": " << what << " is " << m.rows() << "x" << m.cols()
             << ", expected " << r << "x" << c;
