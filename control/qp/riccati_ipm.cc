@@ -13,6 +13,21 @@ namespace {
 
 constexpr double kFractionToBoundary = 0.995;
 
+// A slack input eliminated from the Riccati recursion: its Newton equation
+//   hessian ds + w_m c (C_m dx + D_m du) + gradient = 0
+// (hessian: its cost's curvature plus its rows' barrier weights; the shared row m, if any,
+// with coefficient c and weight w_m) gives ds from the other variables, and substituting it
+// leaves the shared row with the weight w_m rest / hessian (rest: hessian without that row's
+// term) and its condensed gradient term less w_m c gradient / hessian.
+struct EliminatedSlack {
+  int column = 0;
+  double curvature = 0.0;          // R_jj > 0
+  int first_row = 0, end_row = 0;  // its rows of its own in StageWork::slack_rows
+  int shared_row = -1;             // the row it softens, -1 when none
+  double shared_coefficient = 0.0;
+  double rest = 0.0, hessian = 0.0, gradient = 0.0;  // of the current Newton system
+};
+
 // Per-stage data of one interior-point iteration: the factorization of the Newton system's
 // Riccati recursion (fixed for predictor and corrector) and the vectors of one solve with it.
 // The intermediates live here too, so that their storage is reused across iterations instead of
@@ -41,6 +56,15 @@ struct StageWork {
   // input in the state); their products were most of an iteration's work when done dense.
   Eigen::SparseMatrix<double, Eigen::RowMajor> C, D;
   Eigen::SparseMatrix<double> A, B;
+  // The recursion's inputs: the columns kept (all but the eliminated slacks), their blocks of
+  // B, S, R and D, the rows' weights after the elimination and the kept part of du.
+  std::vector<int> kept;
+  std::vector<EliminatedSlack> slacks;
+  std::vector<std::pair<int, double>> slack_rows;  // (row, coefficient) of rows of one slack
+  Eigen::SparseMatrix<double> B_kept;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> D_kept;
+  Eigen::MatrixXd S_kept, R_kept;
+  Eigen::VectorXd reduced_weight, du_kept;
 };
 
 double StepToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
@@ -51,24 +75,129 @@ double StepToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
   return alpha;
 }
 
+// The nonzeros of `dense`'s columns `columns` (all of them when null) into `sparse`, in the
+// storage it already has (assigning Eigen's sparseView, or an indexed view of std::vector
+// indices, allocates temporaries on every call).
+template <int Options>
+void AssignNonzeros(const Eigen::MatrixXd& dense, const std::vector<int>* columns,
+                    Eigen::SparseMatrix<double, Options>* sparse) {
+  const int rows = static_cast<int>(dense.rows());
+  const int cols = columns ? static_cast<int>(columns->size()) : static_cast<int>(dense.cols());
+  auto at = [&](int i, int j) { return dense(i, columns ? (*columns)[j] : j); };
+  constexpr bool kRowMajor = Options & Eigen::RowMajor;
+  sparse->resize(rows, cols);  // keeps the nonzeros' storage
+  const int outer = kRowMajor ? rows : cols, inner = kRowMajor ? cols : rows;
+  for (int o = 0; o < outer; ++o) {
+    sparse->startVec(o);
+    for (int i = 0; i < inner; ++i) {
+      const double v = kRowMajor ? at(o, i) : at(i, o);
+      if (v != 0.0) sparse->insertBackByOuterInner(o, i) = v;
+    }
+  }
+  sparse->finalize();
+}
+
+// Whether input j of stage s can be eliminated as a slack: positive diagonal cost, no cost
+// coupling and no part in the dynamics.
+bool IsSlackColumn(const OcpQpStage& s, int j) {
+  if (!(s.R(j, j) > 0.0) || !s.B.col(j).isZero(0.0) || !s.S.row(j).isZero(0.0)) return false;
+  for (int i = 0; i < s.nu(); ++i) {
+    if (i != j && (s.R(i, j) != 0.0 || s.R(j, i) != 0.0)) return false;
+  }
+  return true;
+}
+
+// Which inputs of stage s are eliminated (slack columns whose rows no other eliminated slack
+// touches and at most one of which involves other variables) and which are kept.
+void FindSlacks(const OcpQpStage& s, bool eliminate, StageWork* z, std::vector<int>* row_owner) {
+  z->kept.clear();
+  z->slacks.clear();
+  z->slack_rows.clear();
+  row_owner->assign(s.rows(), -1);
+  for (int j = 0; j < s.nu(); ++j) {
+    bool ok = eliminate && IsSlackColumn(s, j);
+    EliminatedSlack e;
+    e.column = j;
+    e.first_row = static_cast<int>(z->slack_rows.size());
+    for (int i = 0; ok && i < s.rows(); ++i) {
+      const double c = s.D(i, j);
+      if (c == 0.0) continue;
+      if ((*row_owner)[i] >= 0) {
+        ok = false;
+        break;
+      }
+      bool shared = !s.C.row(i).isZero(0.0);
+      for (int l = 0; l < s.nu() && !shared; ++l) shared = l != j && s.D(i, l) != 0.0;
+      if (!shared) {
+        z->slack_rows.emplace_back(i, c);
+      } else if (e.shared_row < 0) {
+        e.shared_row = i;
+        e.shared_coefficient = c;
+      } else {
+        ok = false;
+      }
+    }
+    if (!ok) {
+      z->slack_rows.resize(e.first_row);
+      z->kept.push_back(j);
+      continue;
+    }
+    e.curvature = s.R(j, j);
+    e.end_row = static_cast<int>(z->slack_rows.size());
+    for (int r = e.first_row; r < e.end_row; ++r) (*row_owner)[z->slack_rows[r].first] = j;
+    if (e.shared_row >= 0) (*row_owner)[e.shared_row] = j;
+    z->slacks.push_back(e);
+  }
+}
+
+}  // namespace
+
+// Everything a solve writes, sized by the QP and reused by the next (Eigen reallocates a
+// vector or matrix only when its size changes).
+struct RiccatiIpmWorkspace {
+  std::vector<StageWork> stages;
+  OcpQpIterate iterate;
+  std::vector<int> row_owner;
+};
+
+namespace {
+
 class Iteration {
  public:
-  Iteration(const OcpQp& qp, OcpQpIterate* w) : qp_(qp), w_(*w), n_(qp.horizon()) {
+  Iteration(const OcpQp& qp, bool eliminate_slacks, RiccatiIpmWorkspace* workspace)
+      : qp_(qp), w_(workspace->iterate), n_(qp.horizon()), work_(workspace->stages) {
     work_.resize(n_ + 1);
     for (int k = 0; k <= n_; ++k) {
-      const int rows = qp_.stages[k].rows();
+      const OcpQpStage& s = qp_.stages[k];
+      StageWork& z = work_[k];
+      const int rows = s.rows();
       rows_ += rows;
-      work_[k].C = qp_.stages[k].C.sparseView();
-      work_[k].D = qp_.stages[k].D.sparseView();
+      AssignNonzeros(s.C, nullptr, &z.C);
+      AssignNonzeros(s.D, nullptr, &z.D);
+      FindSlacks(s, eliminate_slacks, &z, &workspace->row_owner);
+      AssignNonzeros(s.D, &z.kept, &z.D_kept);
       if (k < n_) {
-        work_[k].A = qp_.stages[k].A.sparseView();
-        work_[k].B = qp_.stages[k].B.sparseView();
+        AssignNonzeros(s.A, nullptr, &z.A);
+        AssignNonzeros(s.B, nullptr, &z.B);
+        AssignNonzeros(s.B, &z.kept, &z.B_kept);
+        const int kept = static_cast<int>(z.kept.size());
+        z.S_kept.resize(kept, s.nx());
+        z.R_kept.resize(kept, kept);
+        for (int i = 0; i < kept; ++i) {
+          z.S_kept.row(i) = s.S.row(z.kept[i]);
+          for (int j = 0; j < kept; ++j) z.R_kept(i, j) = s.R(z.kept[i], z.kept[j]);
+        }
       }
-      work_[k].dt_aff = Eigen::VectorXd::Zero(rows);
-      work_[k].dlambda_aff = Eigen::VectorXd::Zero(rows);
+      z.dt_aff.setZero(rows);
+      z.dlambda_aff.setZero(rows);
     }
   }
   int rows() const { return rows_; }
+  int eliminated_slacks() const {
+    int n = 0;
+    for (const StageWork& z : work_) n += static_cast<int>(z.slacks.size());
+    return n;
+  }
 
   // Residuals of the current iterate (without the dynamics multipliers) and the duality measure.
   double Residuals() {
@@ -133,20 +262,39 @@ class Iteration {
     return out;
   }
 
+  // The rows' weights once the slacks are eliminated (and each slack's Newton Hessian).
+  static void ReduceWeights(StageWork& z) {
+    z.reduced_weight = z.weight;
+    for (EliminatedSlack& e : z.slacks) {
+      e.rest = e.curvature;
+      for (int r = e.first_row; r < e.end_row; ++r) {
+        const auto [row, c] = z.slack_rows[r];
+        e.rest += z.weight[row] * c * c;
+        z.reduced_weight[row] = 0.0;
+      }
+      e.hessian = e.rest;
+      if (e.shared_row < 0) continue;
+      const double w = z.weight[e.shared_row];
+      e.hessian += w * e.shared_coefficient * e.shared_coefficient;
+      z.reduced_weight[e.shared_row] = w * e.rest / e.hessian;
+    }
+  }
+
   // Adds the inequality rows' barrier terms C' W C to qt_hessian and, with `inputs`, D' W C to
-  // Hux and D' W D to huu: a row's outer products over its nonzeros only.
+  // Hux and D' W D to huu (the kept inputs' columns of D; W the reduced weights): a row's outer
+  // products over its nonzeros only.
   static void AddWeightedRows(StageWork& z, bool inputs) {
     using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
-    for (int i = 0; i < z.weight.size(); ++i) {
-      const double w = z.weight[i];
+    for (int i = 0; i < z.reduced_weight.size(); ++i) {
+      const double w = z.reduced_weight[i];
       if (w == 0.0) continue;
       for (Row a(z.C, i); a; ++a) {
         for (Row b(z.C, i); b; ++b) z.qt_hessian(a.col(), b.col()) += w * a.value() * b.value();
       }
       if (!inputs) continue;
-      for (Row a(z.D, i); a; ++a) {
+      for (Row a(z.D_kept, i); a; ++a) {
         for (Row b(z.C, i); b; ++b) z.Hux(a.col(), b.col()) += w * a.value() * b.value();
-        for (Row b(z.D, i); b; ++b) z.huu(a.col(), b.col()) += w * a.value() * b.value();
+        for (Row b(z.D_kept, i); b; ++b) z.huu(a.col(), b.col()) += w * a.value() * b.value();
       }
     }
   }
@@ -163,10 +311,11 @@ class Iteration {
       } else {
         z.weight.setZero(s.rows());
       }
+      ReduceWeights(z);
       z.qt_hessian = s.Q;
       if (k < n_) {
-        z.Hux = s.S;
-        z.huu = s.R;
+        z.Hux = z.S_kept;
+        z.huu = z.R_kept;
       }
       AddWeightedRows(z, k < n_);
       if (k == n_) {
@@ -174,9 +323,9 @@ class Iteration {
         continue;
       }
       const Eigen::MatrixXd& pn = work_[k + 1].P;
-      z.bp.noalias() = z.B.transpose() * pn;
+      z.bp.noalias() = z.B_kept.transpose() * pn;
       z.Hux.noalias() += z.bp * z.A;
-      z.huu.noalias() += z.bp * z.B;
+      z.huu.noalias() += z.bp * z.B_kept;
       z.Huu.compute(z.huu);
       // Near convergence the barrier weights span many orders of magnitude and the recursion's
       // Schur complements lose their last digits: a reduced Hessian that should be positive
@@ -196,7 +345,7 @@ class Iteration {
       z.pa.noalias() = pn * z.A;
       z.P = z.qt_hessian;
       z.P.noalias() += z.A.transpose() * z.pa;
-      z.P.noalias() += z.Hux.transpose() * z.K;
+      z.P.noalias() += z.Hux.transpose().lazyProduct(z.K);
       for (int i = 0; i < z.P.rows(); ++i) {
         for (int j = 0; j < i; ++j) z.P(i, j) = z.P(j, i) = 0.5 * (z.P(i, j) + z.P(j, i));
       }
@@ -213,10 +362,21 @@ class Iteration {
       z.rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
       if (corrector) z.rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
       z.v = (z.rc + w_.lambda[k].cwiseProduct(z.ri)).cwiseQuotient(z.t);
+      for (EliminatedSlack& e : z.slacks) {
+        e.gradient = z.rd_u[e.column];
+        for (int r = e.first_row; r < e.end_row; ++r) {
+          e.gradient += z.slack_rows[r].second * z.v[z.slack_rows[r].first];
+        }
+        if (e.shared_row < 0) continue;
+        double& v = z.v[e.shared_row];
+        e.gradient += e.shared_coefficient * v;
+        v -= z.weight[e.shared_row] * e.shared_coefficient * e.gradient / e.hessian;
+      }
       z.qt = z.rd_x;
       z.qt.noalias() += z.C.transpose() * z.v;
-      z.rt = z.rd_u;
-      z.rt.noalias() += z.D.transpose() * z.v;
+      z.rt.resize(z.kept.size());  // (an Eigen view indexed by `kept` would copy it)
+      for (int i = 0; i < z.rt.size(); ++i) z.rt[i] = z.rd_u[z.kept[i]];
+      z.rt.noalias() += z.D_kept.transpose() * z.v;
       if (k == n_) {
         z.p = z.qt;
         continue;
@@ -225,7 +385,7 @@ class Iteration {
       z.g = next.p;
       z.g.noalias() += next.P * z.defect;
       z.kk = z.rt;
-      z.kk.noalias() += z.B.transpose() * z.g;
+      z.kk.noalias() += z.B_kept.transpose() * z.g;
       z.Huu.solveInPlace(z.kk);
       z.kk = -z.kk;
       if (k > 0) {
@@ -238,14 +398,15 @@ class Iteration {
     for (int k = 0; k <= n_; ++k) {
       StageWork& z = work_[k];
       if (k < n_) {
-        z.du = z.kk;
-        z.du.noalias() += z.K * z.dx;
+        z.du_kept = z.kk;
+        z.du_kept.noalias() += z.K * z.dx;
         StageWork& next = work_[k + 1];
         next.dx = z.defect;
         next.dx.noalias() += z.A * z.dx;
-        next.dx.noalias() += z.B * z.du;
+        next.dx.noalias() += z.B_kept * z.du_kept;
         next.pi = next.p;
         next.pi.noalias() += next.P * next.dx;
+        RecoverSlacks(z);
       } else {
         z.du.resize(0);
       }
@@ -253,6 +414,23 @@ class Iteration {
       z.dt.noalias() += z.C * z.dx;
       z.dt.noalias() += z.D * z.du;
       z.dlambda = -(z.rc + w_.lambda[k].cwiseProduct(z.dt)).cwiseQuotient(z.t);
+    }
+  }
+
+  // The full du: the kept inputs' part, and each eliminated slack's from its Newton equation.
+  static void RecoverSlacks(StageWork& z) {
+    using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
+    z.du.resize(z.rd_u.size());
+    for (int i = 0; i < static_cast<int>(z.kept.size()); ++i) z.du[z.kept[i]] = z.du_kept[i];
+    for (const EliminatedSlack& e : z.slacks) {
+      double coupling = 0.0;  // w_m c (C_m dx + D_m du)
+      if (e.shared_row >= 0) {
+        double row = 0.0;
+        for (Row a(z.C, e.shared_row); a; ++a) row += a.value() * z.dx[a.col()];
+        for (Row a(z.D_kept, e.shared_row); a; ++a) row += a.value() * z.du_kept[a.col()];
+        coupling = z.weight[e.shared_row] * e.shared_coefficient * row;
+      }
+      z.du[e.column] = -(e.gradient + coupling) / e.hessian;
     }
   }
 
@@ -305,9 +483,12 @@ class Iteration {
   // Slacks at the start's row values (at least one), multipliers at mu0 / slack.
   void InitSlacks(double mu0) {
     for (int k = 0; k <= n_; ++k) {
-      const OcpQpStage& s = qp_.stages[k];
-      work_[k].t = (s.C * w_.x[k] + s.D * w_.u[k] - s.d).cwiseMax(1.0);
-      w_.lambda[k] = mu0 * work_[k].t.cwiseInverse();
+      StageWork& z = work_[k];
+      z.t = -qp_.stages[k].d;
+      z.t.noalias() += z.C * w_.x[k];
+      z.t.noalias() += z.D * w_.u[k];
+      z.t = z.t.cwiseMax(1.0);
+      w_.lambda[k] = mu0 * z.t.cwiseInverse();
     }
   }
 
@@ -324,7 +505,7 @@ class Iteration {
   OcpQpIterate& w_;
   int n_;
   int rows_ = 0;
-  std::vector<StageWork> work_;
+  std::vector<StageWork>& work_;
 };
 
 double DataScale(const OcpQp& qp) {
@@ -341,69 +522,44 @@ std::string NotConvexMessage(int stage) {
          " is not positive definite";
 }
 
-OcpQpIterate ColdStart(const OcpQp& qp) {
+void ColdStart(const OcpQp& qp, OcpQpIterate* w) {
   const int n = qp.horizon();
-  OcpQpIterate w;
-  w.x.resize(n + 1);
-  w.u.resize(n + 1);
-  w.pi.assign(n + 1, Eigen::VectorXd::Zero(qp.x0.size()));
-  w.lambda.resize(n + 1);
-  w.x[0] = qp.x0;
+  w->x.resize(n + 1);
+  w->u.resize(n + 1);
+  w->pi.resize(n + 1);
+  w->lambda.resize(n + 1);
+  w->x[0] = qp.x0;
   for (int k = 0; k <= n; ++k) {
     const OcpQpStage& s = qp.stages[k];
-    w.u[k] = Eigen::VectorXd::Zero(s.nu());
-    w.lambda[k] = Eigen::VectorXd::Ones(s.rows());
-    if (k < n) w.x[k + 1] = s.A * w.x[k] + s.b;
+    w->u[k].setZero(s.nu());
+    w->pi[k].setZero(qp.x0.size());
+    w->lambda[k].setOnes(s.rows());
+    if (k < n) {
+      w->x[k + 1] = s.b;
+      w->x[k + 1].noalias() += s.A * w->x[k];
+    }
   }
-  return w;
 }
 
-}  // namespace
-
-const char* QpStatusName(QpStatus status) {
-  switch (status) {
-    case QpStatus::kSolved:
-      return "solved";
-    case QpStatus::kMaxIterations:
-      return "maximum iterations reached";
-    case QpStatus::kInfeasible:
-      return "infeasible";
-    case QpStatus::kNotConvex:
-      return "not convex (reduced Hessian not positive definite)";
-    case QpStatus::kNumericalError:
-      return "numerical error (non-finite direction)";
-    case QpStatus::kInvalidInput:
-      return "invalid input";
-  }
-  return "unknown";
-}
-
-QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
-  QpResult result;
-  result.message = ValidateOcpQp(qp);
-  if (!result.message.empty()) {
-    result.status = QpStatus::kInvalidInput;
-    return result;
-  }
-  result.solution = ColdStart(qp);
-  OcpQpIterate& w = result.solution;
-  Iteration it(qp, &w);
+// The interior-point iterations from the cold start in `it`'s iterate (left at the last finite
+// iterate); sets the status, iterations, residuals and message (not those of kMaxIterations).
+void Iterate(const OcpQp& qp, const RiccatiIpmOptions& options, Iteration& it, QpResult& result) {
   // Convexity is decided on the cost alone: the barrier weights of the inequality rows add a
   // positive definite term that can hide a concave cost from the iterations' factorizations.
   const int concave_stage = it.Factorize(false);
   if (concave_stage >= 0) {
     result.status = QpStatus::kNotConvex;
     result.message = NotConvexMessage(concave_stage);
-    return result;
+    return;
   }
   // The multipliers carry the units of the cost's gradient: starting them at the data's scale
   // (slack times multiplier = scale on every row) instead of at one halved the iterations of the
   // MPC's QPs, whose soft-constraint penalty makes active multipliers of that size.
   const double scale = DataScale(qp);
   it.InitSlacks(scale);
-  const double tol = options_.tolerance;
+  const double tol = options.tolerance;
   result.status = QpStatus::kMaxIterations;
-  for (int iteration = 0; iteration <= options_.max_iterations; ++iteration) {
+  for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
     const double mu = it.Residuals();
     if (iteration > 0) {
       result.residuals = it.Kkt();
@@ -421,7 +577,7 @@ QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
         break;
       }
     }
-    if (iteration == options_.max_iterations) break;
+    if (iteration == options.max_iterations) break;
     const int failed_stage = it.Factorize(true);
     if (failed_stage >= 0) {
       result.status = QpStatus::kNotConvex;
@@ -447,6 +603,53 @@ QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
     it.Step(alpha);
     result.iterations = iteration + 1;
   }
+}
+
+}  // namespace
+
+const char* QpStatusName(QpStatus status) {
+  switch (status) {
+    case QpStatus::kSolved:
+      return "solved";
+    case QpStatus::kMaxIterations:
+      return "maximum iterations reached";
+    case QpStatus::kInfeasible:
+      return "infeasible";
+    case QpStatus::kNotConvex:
+      return "not convex (reduced Hessian not positive definite)";
+    case QpStatus::kNumericalError:
+      return "numerical error (non-finite direction)";
+    case QpStatus::kInvalidInput:
+      return "invalid input";
+  }
+  return "unknown";
+}
+
+RiccatiIpm::RiccatiIpm(RiccatiIpmOptions options)
+    : options_(options), workspace_(std::make_unique<RiccatiIpmWorkspace>()) {}
+
+RiccatiIpm::RiccatiIpm(const RiccatiIpm& other) : RiccatiIpm(other.options_) {}
+
+RiccatiIpm& RiccatiIpm::operator=(const RiccatiIpm& other) {
+  options_ = other.options_;
+  return *this;
+}
+
+RiccatiIpm::~RiccatiIpm() = default;
+
+QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
+  QpResult result;
+  result.message = ValidateOcpQp(qp);
+  if (!result.message.empty()) {
+    result.status = QpStatus::kInvalidInput;
+    return result;
+  }
+  OcpQpIterate& w = workspace_->iterate;
+  ColdStart(qp, &w);
+  Iteration it(qp, options_.eliminate_slacks, workspace_.get());
+  result.eliminated_slacks = it.eliminated_slacks();
+  Iterate(qp, options_, it, result);
+  result.solution = w;
   if (result.status == QpStatus::kMaxIterations) {
     result.residuals = ComputeKktResiduals(qp, w);
     result.message = "KKT residual " + std::to_string(result.residuals.Max()) + " after " +

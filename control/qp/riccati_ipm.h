@@ -4,11 +4,16 @@
 // iteration costs O(N (nx + nu)^3) instead of the O((N (nx + nu))^3) of a dense KKT solve; the
 // predictor and the corrector share the recursion's factorizations. The inequality slacks and
 // multipliers are eliminated stage by stage before the recursion (they only reweight each
-// stage's Hessian and gradient). The approach follows HPIPM's (Frison and Diehl 2020, see
-// docs/references.md#structured-qp), written from the equations, not from its code.
+// stage's Hessian and gradient). Slack inputs (diagonal cost, outside the dynamics, each in rows
+// of its own, at most one of them shared with the states or other inputs: the row it softens)
+// are eliminated the same way, so the recursion runs over the remaining inputs only (the
+// horizontal MPC's 2 controls instead of 5 inputs with its 3 obstacle slacks). The approach follows
+// HPIPM's (Frison and Diehl 2020, see docs/references.md#structured-qp), written from the
+// equations, not from its code.
 //
 // Status reports, never NaN: the returned iterate is the last finite one, and a failure says why.
 
+#include <memory>
 #include <string>
 
 #include "control/qp/ocp_qp.h"
@@ -32,27 +37,44 @@ struct RiccatiIpmOptions {
   // entry) and the duality measure. Near 1e-10 the barrier weights make the recursion lose the
   // last digits of stationarity, and pushing mu further only amplifies that.
   double tolerance = 1e-9;
+  // Eliminate slack inputs from the Riccati recursion (see above); false runs it over every input
+  // (the same QP, the same iterates up to rounding: the reference of the tests).
+  bool eliminate_slacks = true;
 };
 
 struct QpResult {
   QpStatus status = QpStatus::kInvalidInput;
   int iterations = 0;
+  int eliminated_slacks = 0;  // slack inputs kept out of the Riccati recursion, all stages
   OcpQpIterate solution;
   KktResiduals residuals;
   std::string message;  // for logs: what failed and where
   bool ok() const { return status == QpStatus::kSolved; }
 };
 
+// The storage of a solve (riccati_ipm.cc), kept by the solver between solves.
+struct RiccatiIpmWorkspace;
+
 class RiccatiIpm {
  public:
-  explicit RiccatiIpm(RiccatiIpmOptions options = {}) : options_(options) {}
+  explicit RiccatiIpm(RiccatiIpmOptions options = {});
+  // Copies share the options, not the workspace.
+  RiccatiIpm(const RiccatiIpm& other);
+  RiccatiIpm& operator=(const RiccatiIpm& other);
+  virtual ~RiccatiIpm();
   // Cold start: inputs zero, states rolled out, slacks at the rows' values (at least one) and
   // multipliers at the data's scale over the slack. A cost that is not convex on the dynamics
   // (its own Riccati recursion, without the inequality rows) is reported before iterating.
-  QpResult Solve(const OcpQp& qp) const;
+  // The iterations allocate nothing: their storage is sized by the first QP of a shape and
+  // reused by the next solves (an MPC solves one QP of the same shape per control period), so
+  // one solver must not run two solves at once. Virtual so that a caller can observe the QPs
+  // another component solves with it (bench/qp_bench records the controller's).
+  virtual QpResult Solve(const OcpQp& qp) const;
+  const RiccatiIpmOptions& options() const { return options_; }
 
  private:
   RiccatiIpmOptions options_;
+  mutable std::unique_ptr<RiccatiIpmWorkspace> workspace_;
 };
 
 }  // namespace auvsim

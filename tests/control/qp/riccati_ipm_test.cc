@@ -180,6 +180,131 @@ TEST(RiccatiIpm, LargeSlackPenaltiesSolveToIpoptsSolutionInFewIterations) {
   EXPECT_LE(iterations, 20);
 }
 
+// The MPC's QP shapes (soft-constraint slacks: inputs outside the dynamics with a diagonal cost,
+// each softening one row and bounded below by its own) solved with the slacks eliminated from
+// the Riccati recursion and with every input in it: the same QP, so the same iterates up to
+// rounding and the same iteration count.
+TEST(RiccatiIpm, SlackEliminationMatchesTheUnreducedSolve) {
+  struct Shape {
+    int nx, nu, horizon, slacks;
+  };
+  RiccatiIpmOptions unreduced_options;
+  unreduced_options.eliminate_slacks = false;
+  for (const Shape& shape : {Shape{6, 2, 15, 2}, Shape{8, 3, 20, 1}, Shape{10, 3, 10, 2}}) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      SCOPED_TRACE("nx " + std::to_string(shape.nx) + " seed " + std::to_string(seed));
+      OcpQp qp = RandomQp(seed, shape.nx, shape.nu, shape.horizon, shape.slacks);
+      if (seed % 2 == 0) {  // the MPC's penalty scale (slack_penalty 1e5, L2 weight 2e5)
+        for (int k = 0; k < qp.horizon(); ++k) {
+          for (int i = 0; i < shape.slacks; ++i) {
+            qp.stages[k].R(shape.nu + i, shape.nu + i) = 2e5;
+            qp.stages[k].r[shape.nu + i] = 1e5;
+          }
+        }
+      }
+      const QpResult reduced = RiccatiIpm().Solve(qp);
+      const QpResult unreduced = RiccatiIpm(unreduced_options).Solve(qp);
+      ASSERT_TRUE(reduced.ok()) << reduced.message;
+      ASSERT_TRUE(unreduced.ok()) << unreduced.message;
+      EXPECT_EQ(reduced.eliminated_slacks, shape.horizon * shape.slacks);
+      EXPECT_EQ(unreduced.eliminated_slacks, 0);
+      EXPECT_EQ(reduced.iterations, unreduced.iterations);
+      // With the penalties the stopping test is relative to their scale (2e5): two solves stop
+      // within that of the solution, here up to 1.3e-8 apart (the comparison with Ipopt above
+      // holds to 1e-6); without them, within 3e-10.
+      const bool penalized = seed % 2 == 0;
+      EXPECT_LE(PrimalDistance(reduced.solution, unreduced.solution), penalized ? 1e-7 : 1e-9);
+      // Before the barrier weights spread over many orders, the iterates are the same to
+      // rounding, penalties or not.
+      RiccatiIpmOptions early_options, early_unreduced_options = unreduced_options;
+      early_options.max_iterations = early_unreduced_options.max_iterations = 4;
+      const QpResult early = RiccatiIpm(early_options).Solve(qp);
+      const QpResult early_unreduced = RiccatiIpm(early_unreduced_options).Solve(qp);
+      EXPECT_LE(PrimalDistance(early.solution, early_unreduced.solution), 1e-12);
+      double dual = 0.0;
+      for (int k = 0; k <= qp.horizon(); ++k) {
+        dual = std::max(
+            dual,
+            (reduced.solution.lambda[k] - unreduced.solution.lambda[k]).lpNorm<Eigen::Infinity>());
+      }
+      EXPECT_LE(dual, 1e-9 * (penalized ? 2e5 : 5.0));
+    }
+  }
+}
+
+// Slacks the elimination must leave in the recursion next to ones it takes: a slack softening
+// two rows, a slack with a cost coupling, a slack entering the dynamics; and a slack sharing its
+// row with a kept one, a slack with an upper bound (two rows of its own), which it takes. The
+// solution is still Ipopt's.
+TEST(RiccatiIpm, SlackEliminationKeepsSlacksItCannotTake) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const int nx = 6, nu = 2, slacks = 4, horizon = 12;
+    // Slacks 0 and 1 soften the two general rows (the last two), slacks 2 and 3 only bounded.
+    OcpQp qp = RandomQp(seed, nx, nu, horizon, slacks);
+    for (int k = 0; k < horizon; ++k) {
+      OcpQpStage& s = qp.stages[k];
+      const int rows = s.rows();
+      // Slack 0 softens the last row too (zero at the feasible point): two shared rows, kept;
+      // slack 1 then shares its row with a kept input only: taken.
+      s.D(rows - 1, nu + 0) = 1.0;
+      // Slack 2 gets an upper bound s <= 3, a second row of its own: taken.
+      s.C.conservativeResize(rows + 1, Eigen::NoChange);
+      s.D.conservativeResize(rows + 1, Eigen::NoChange);
+      s.d.conservativeResize(rows + 1);
+      s.C.row(rows).setZero();
+      s.D.row(rows).setZero();
+      s.D(rows, nu + 2) = -1.0;
+      s.d[rows] = -3.0;
+      // Slack 3 is coupled to control 0 in the cost: kept.
+      s.R(nu + 3, 0) = s.R(0, nu + 3) = 0.1;
+    }
+    // At one stage, slack 2 enters the dynamics: kept there.
+    qp.stages[4].B(0, nu + 2) = 0.3;
+    const QpResult ours = ExpectMatchesIpopt(qp, 1e-8, 1e-8);
+    EXPECT_EQ(ours.eliminated_slacks, 2 * horizon - 1);
+    RiccatiIpmOptions unreduced_options;
+    unreduced_options.eliminate_slacks = false;
+    const QpResult unreduced = RiccatiIpm(unreduced_options).Solve(qp);
+    ASSERT_TRUE(unreduced.ok()) << unreduced.message;
+    EXPECT_LE(PrimalDistance(ours.solution, unreduced.solution), 1e-9);
+  }
+}
+
+// One solver, its workspace reused across QPs of different horizons, state and input sizes
+// and row counts (growing and shrinking): every solve equals a fresh solver's, bit for bit.
+TEST(RiccatiIpm, WorkspaceReuseAcrossQpsOfDifferentSizesChangesNoSolution) {
+  struct Shape {
+    int nx, nu, horizon, slacks;
+  };
+  const RiccatiIpm reused;
+  const Shape shapes[] = {{6, 2, 15, 2}, {4, 2, 10, 0}, {8, 3, 20, 1},
+                          {6, 2, 15, 2}, {10, 3, 8, 2}, {4, 2, 10, 0}};
+  unsigned seed = 1;
+  for (const Shape& shape : shapes) {
+    SCOPED_TRACE("nx " + std::to_string(shape.nx) + " horizon " + std::to_string(shape.horizon));
+    const OcpQp qp = RandomQp(seed++, shape.nx, shape.nu, shape.horizon, shape.slacks);
+    const QpResult again = reused.Solve(qp);
+    const QpResult fresh = RiccatiIpm().Solve(qp);
+    ASSERT_TRUE(fresh.ok()) << fresh.message;
+    EXPECT_EQ(again.status, fresh.status);
+    EXPECT_EQ(again.iterations, fresh.iterations);
+    ASSERT_EQ(again.solution.x.size(), fresh.solution.x.size());
+    for (size_t k = 0; k < fresh.solution.x.size(); ++k) {
+      EXPECT_EQ(again.solution.x[k], fresh.solution.x[k]) << "stage " << k;
+      EXPECT_EQ(again.solution.u[k], fresh.solution.u[k]) << "stage " << k;
+      EXPECT_EQ(again.solution.lambda[k], fresh.solution.lambda[k]) << "stage " << k;
+      if (k > 0) EXPECT_EQ(again.solution.pi[k], fresh.solution.pi[k]) << "stage " << k;
+    }
+  }
+  // A failed solve leaves nothing behind either.
+  OcpQp infeasible = RandomQp(3, 4, 2, 6, 0);
+  infeasible.stages[2].d[0] = infeasible.stages[2].d[1] = 0.5;
+  EXPECT_EQ(reused.Solve(infeasible).status, QpStatus::kInfeasible);
+  const OcpQp qp = RandomQp(9, 6, 2, 15, 2);
+  EXPECT_EQ(reused.Solve(qp).solution.u[3], RiccatiIpm().Solve(qp).solution.u[3]);
+}
+
 TEST(RiccatiIpm, EqualityOnlyQpMatchesTheDenseKktSolveInOneNewtonStep) {
   OcpQp qp = RandomQp(7, 4, 2, 8, 0);
   for (OcpQpStage& s : qp.stages) {
