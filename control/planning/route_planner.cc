@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/planning/dubins_depth_space.h"
 #include "control/planning/dubins_nearest_neighbors.h"
 #include "engine/spec/scalar_parse.h"
 #include "engine/world/obstacle_motion.h"
@@ -241,6 +242,20 @@ void FreeEndHeading(const ob::SpaceInformationPtr& si, og::PathGeometric* path) 
   si->freeState(candidate);
 }
 
+// RRT* with DubinsNearestNeighbors, exact where OMPL's default (GNAT) is approximate.
+class DubinsRRTstar : public og::RRTstar {
+ public:
+  DubinsRRTstar(const ob::SpaceInformationPtr& si, double radius)
+      : og::RRTstar(si), radius_(radius) {}
+  void setup() override {
+    if (!nn_) nn_ = std::make_shared<DubinsNearestNeighbors<Motion*>>(radius_);
+    og::RRTstar::setup();
+  }
+
+ private:
+  double radius_;
+};
+
 // The goal: any heading at the goal position (depth only in 3-D), within the goal tolerance.
 class PositionGoal : public ob::GoalSampleableRegion {
  public:
@@ -368,10 +383,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
     // The horizontal model holds the start depth: a degenerate depth interval.
     depth->setBounds(route_z - 1e-9, route_z + 1e-9);
   }
-  auto space = std::make_shared<ob::CompoundStateSpace>();
-  space->addSubspace(dubins, 1.0);
-  space->addSubspace(depth, 1.0);
-  space->lock();
+  auto space = std::make_shared<DubinsDepthSpace>(dubins, depth);
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
   // Exact below margin + kStepFloor, a lower bound above: the same validity decisions as the
@@ -398,9 +410,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   if (spec_.kind == "prm_star") {
     planner = std::make_shared<og::LazyPRMstar>(si);
   } else {
-    auto rrt = std::make_shared<og::RRTstar>(si);
-    rrt->setNearestNeighbors<DubinsNearestNeighbors>();  // exact, where GNAT is approximate
-    planner = rrt;
+    planner = std::make_shared<DubinsRRTstar>(si, radius_);
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
