@@ -15,8 +15,11 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -81,6 +84,41 @@ struct Pose {
   double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
 };
 
+// Remembers a pure function's recent values, keyed by the bits of its N double arguments, in
+// 2^kSlotBits slots (a newer key takes an older one's slot): a hit is what the function returns
+// for those arguments, so a search with it decides exactly what it decides without.
+template <std::size_t N, class Value>
+class BitKeyedMemo {
+ public:
+  using Key = std::array<double, N>;
+  template <class Compute>
+  Value Get(const Key& key, const Compute& compute) {
+    Slot& slot = slots_[SlotOf(key)];
+    if (slot.filled && std::memcmp(slot.key.data(), key.data(), sizeof(Key)) == 0)
+      return slot.value;
+    slot = {true, key, compute()};
+    return slot.value;
+  }
+
+ private:
+  static constexpr int kSlotBits = 12;
+  struct Slot {
+    bool filled = false;
+    Key key{};
+    Value value{};
+  };
+  static std::size_t SlotOf(const Key& key) {
+    std::uint64_t h = 0;
+    for (const double v : key) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof(bits));
+      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+    }
+    return static_cast<std::size_t>(h >> (64 - kSlotBits));
+  }
+  std::vector<Slot> slots_ = std::vector<Slot>(std::size_t{1} << kSlotBits);
+};
+
 // States are Dubins (SE(2)) x R (z), components 0 and 1 of a compound state.
 Pose Decode(const ob::State* state) {
   const auto* compound = state->as<ob::CompoundState>();
@@ -122,8 +160,13 @@ class ConservativeMotionValidator : public ob::MotionValidator {
         reach_(reach),
         max_slope_(max_slope) {}
 
+  // Memoised: RRT* checks many motions twice (a neighbour's to the new state, then the reverse
+  // is a different motion, but the rewiring and the path shortening ask again), and every
+  // shortening step re-checks the whole path.
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    return Check(s1, s2, nullptr);
+    const Pose a = Decode(s1), b = Decode(s2);
+    return checked_.Get({a.x, a.y, a.z, a.yaw, b.x, b.y, b.z, b.yaw},
+                        [&] { return Check(s1, s2, nullptr); });
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
@@ -178,6 +221,7 @@ class ConservativeMotionValidator : public ob::MotionValidator {
 
   ClearanceFn clearance_;
   double margin_, radius_, reach_, max_slope_;
+  mutable BitKeyedMemo<8, bool> checked_;
 };
 
 // The route's last leg, from the searched path's end (within the goal tolerance) to the goal
@@ -388,8 +432,12 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   auto si = std::make_shared<ob::SpaceInformation>(space);
   // Exact below margin + kStepFloor, a lower bound above: the same validity decisions as the
   // exact clearance, and a conservative step no longer than the exact one.
-  auto pose_clearance = [this, &obstacles, margin](const Pose& p) {
-    return BoundedClearance(Vec3(p.x, p.y, p.z), p.yaw, obstacles, margin + kStepFloor);
+  // Memoised: a motion's first pose is a state whose clearance an earlier check measured.
+  auto memo = std::make_shared<BitKeyedMemo<4, double>>();
+  auto pose_clearance = [this, &obstacles, margin, memo](const Pose& p) {
+    return memo->Get({p.x, p.y, p.z, p.yaw}, [&] {
+      return BoundedClearance(Vec3(p.x, p.y, p.z), p.yaw, obstacles, margin + kStepFloor);
+    });
   };
   si->setStateValidityChecker([pose_clearance, margin](const ob::State* s) {
     return pose_clearance(Decode(s)) >= margin + kStepFloor;
