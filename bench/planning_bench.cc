@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <map>
 #include <string>
 
@@ -25,18 +26,30 @@ World LoadPlanningWorld(const std::string& name) {
       LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/worlds/planning/" + name + ".yaml"));
 }
 
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 // The controller's first plan, as a run makes it (the route follower's Dubins radius, 3-D where
 // the prediction model has depth, from the first control period's measured pose), one per
 // iteration; the figures are the run's own planner metrics.
 void Plan(benchmark::State& state, const std::string& name) {
   const World world = LoadPlanningWorld(name);
   std::map<std::string, double> planner;
+  double first_period_cpu_ms = 0.0;
   for (auto _ : state) {
     Simulation simulation(world, MakeMpcController(world));
+    const double cpu_before = ThreadCpuMs();
     simulation.AdvanceTo(world.spec.controller.period);
+    first_period_cpu_ms = ThreadCpuMs() - cpu_before;
     planner = simulation.Finish().controller_metrics.at("planner");
   }
   state.counters["planning_ms"] = planner.at("planning_ms.first");
+  // The plan plus one MPC solve on this thread's CPU clock: on a loaded machine the wall-clock
+  // planning_ms also counts the time other processes held the core.
+  state.counters["first_period_cpu_ms"] = first_period_cpu_ms;
   state.counters["found"] = planner.at("route_found");
   state.counters["iterations"] = planner.at("iterations");
   state.counters["time_capped"] = planner.at("time_capped");
