@@ -28,6 +28,8 @@ constexpr int kGoldenIterations = 48;
 // Spacing of axis samples when a mesh overlaps the hull (the only case FCL cannot resolve):
 // sd is 1-Lipschitz, so the reported penetration is within half this of the exact value.
 constexpr double kMeshSampleSpacing = 0.01;
+// Given up by the mesh bounding box's face-gap bound (LowerBound), against GJK's 1e-10 m.
+constexpr double kGapSlack = 1e-9;
 
 struct Segment {
   Vec3 a, b;  // axis end points (centres of the hemispherical caps)
@@ -370,10 +372,18 @@ struct HullClearance::Impl {
     // A long or flat mesh (a quay wall, terrain) sits far inside its sphere: its bounding box
     // bounds tighter. Every axis point is within half the axis' length of its midpoint, so the
     // box's distance to the midpoint less that half bounds the axis' distance to it from below.
-    const Vec3 mid =
-        m->rotation.transpose() * (0.5 * (axis.a + axis.b) - st.position) - m->bound_center_local;
+    const Vec3 a = m->rotation.transpose() * (axis.a - st.position) - m->bound_center_local;
+    const Vec3 b = m->rotation.transpose() * (axis.b - st.position) - m->bound_center_local;
+    const Vec3 mid = 0.5 * (a + b);
     const double box = (mid.cwiseAbs() - m->bound_half_extents).cwiseMax(0.0).norm();
-    return std::max(sphere, box - 0.5 * (axis.b - axis.a).norm() - radius);
+    // And along each box axis the axis' extent and the box's are at least their gap apart, so
+    // the gaps' norm bounds the distance too: tight beside a face the axis runs along, hence
+    // less kGapSlack (FCL's distance is good to its GJK tolerance).
+    const Vec3 gaps = (a.cwiseMin(b) - m->bound_half_extents)
+                          .cwiseMax(-m->bound_half_extents - a.cwiseMax(b))
+                          .cwiseMax(0.0);
+    return std::max(
+        {sphere, box - 0.5 * (b - a).norm() - radius, gaps.norm() - radius - kGapSlack});
   }
 
   // The broad phase of Measure and BoundedClearance: the seabed, then the obstacles by

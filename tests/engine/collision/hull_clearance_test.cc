@@ -427,6 +427,49 @@ TEST(ClearanceTest, BroadPhaseEqualsMinimumOverAllObstacles) {
   }
 }
 
+// A planner running beside a quay wall (a long box mesh) with the hull along it: the bound that
+// lets BoundedClearance skip the mesh is the hull's real distance there, less nothing to speak
+// of, and never more than it.
+TEST(ClearanceTest, BoundedClearanceBesideALongMeshIsTightAndNeverAbove) {
+  WorldSpec spec = BaseSpec();
+  MeshSpec m;
+  m.file = "quay";
+  m.orientation = Vec3(0.0, 0.0, 0.4);
+  spec.obstacles.push_back(m);
+  const World w = MakeWorld(spec, {BoxMesh(Vec3(20.0, 1.0, 3.0))});
+  HullClearance monitor(w);
+  ObstacleState st;
+  st.id = 0;
+  st.kind = ObstacleKind::kMesh;
+  st.position = Vec3(1.0, -2.0, 4.0);
+  const Mat3 R = RotationFromEuler(m.orientation);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> along(-15, 15), off(0.0, 4.0), depth(-2, 2),
+      yaw(-0.3, 0.3);
+  const double needed = 0.6;
+  int skipped_tightly = 0;
+  for (int i = 0; i < 400; ++i) {
+    VehicleState s;
+    // Beside the +y face, heading along the wall give or take 0.3 rad.
+    s.position = st.position + R * Vec3(along(rng), 1.0 + 0.2 + off(rng), depth(rng));
+    s.euler = Vec3(0.0, 0.0, m.orientation.z() + (i % 2 == 0 ? 0.0 : yaw(rng)));
+    const double exact = monitor.Measure(s, {st}).clearance;
+    const double bounded = monitor.BoundedClearance(s, {st}, needed);
+    EXPECT_LE(bounded, exact) << "pose " << i;
+    if (exact < needed) {
+      EXPECT_EQ(bounded, exact) << "pose " << i;
+    } else {
+      EXPECT_GE(bounded, needed) << "pose " << i;
+      // Parallel to the face: the box's face gap is the distance itself.
+      if (i % 2 == 0) {
+        EXPECT_NEAR(bounded, exact, 1e-6) << "pose " << i;
+        ++skipped_tightly;
+      }
+    }
+  }
+  EXPECT_GT(skipped_tightly, 100);
+}
+
 TEST(ClearanceTest, UnknownObstacleIdIsAnError) {
   HullClearance monitor(MakeWorld(BaseSpec()));
   ObstacleState st;
