@@ -147,6 +147,12 @@ std::string NameOf(const ClearanceSample& c) {
   return "obstacles[" + std::to_string(c.obstacle) + "]";
 }
 
+// Per unit of horizontal arc length on a Dubins curve of `radius` climbing at `slope`: a bound on
+// how far a point of a level hull axis reaching `reach` from the CB moves (route_planner.h).
+double AxisDisplacementRate(double slope, double reach, double radius) {
+  return std::sqrt(1.0 + slope * slope + std::pow(reach / radius, 2));
+}
+
 // Conservative advancement along the Dubins x linear-z motion (route_planner.h).
 class ConservativeMotionValidator : public ob::MotionValidator {
  public:
@@ -195,7 +201,7 @@ class ConservativeMotionValidator : public ob::MotionValidator {
     };
     if (dz > max_slope_ * horizontal + 1e-9) return fail();
     const double slope = horizontal > 0.0 ? dz / horizontal : 0.0;
-    const double total = horizontal * (std::sqrt(1.0 + slope * slope) + reach_ / radius_);
+    const double total = horizontal * AxisDisplacementRate(slope, reach_, radius_);
     ob::State* state = si_->allocState();
     ob::State* se2 = state->as<ob::CompoundState>()->components[0];
     double t = 0.0;
@@ -226,8 +232,8 @@ class ConservativeMotionValidator : public ob::MotionValidator {
 
 // The route's last leg, from the searched path's end (within the goal tolerance) to the goal
 // itself: a turn on the spot to the leg's heading, then a straight line. Checked by the same
-// conservative advancement as the search's motions, with a hull point moving at most `reach`
-// per radian of yaw and one metre per metre of the line.
+// conservative advancement as the search's motions, with a point of the hull's axis moving at
+// most `reach` per radian of yaw and one metre per metre of the line.
 bool LegKeepsMargin(const std::function<double(const Pose&)>& clearance, const Pose& from,
                     const Vec3& to, double heading, double margin, double reach) {
   const double turn = std::remainder(heading - from.yaw, 2.0 * M_PI);
@@ -362,7 +368,7 @@ double RoutePlanner::BoundedClearance(const Vec3& position, double heading,
 }
 
 double RoutePlanner::DisplacementRate(double slope) const {
-  return std::sqrt(1.0 + slope * slope) + clearance_.HullReach() / radius_;
+  return AxisDisplacementRate(slope, clearance_.AxisReach(), radius_);
 }
 
 PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& goal,
@@ -444,7 +450,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   });
   const double max_slope = three_d_ ? std::tan(spec_.max_climb_angle) : kInf;
   si->setMotionValidator(std::make_shared<ConservativeMotionValidator>(
-      si, pose_clearance, margin, radius_, clearance_.HullReach(), max_slope));
+      si, pose_clearance, margin, radius_, clearance_.AxisReach(), max_slope));
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -548,7 +554,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
     const double leg_heading =
         std::hypot(d.x(), d.y()) > 1e-9 ? std::atan2(d.y(), d.x()) : poses.back().heading;
     const Pose from{end.x(), end.y(), end.z(), poses.back().heading};
-    if (LegKeepsMargin(pose_clearance, from, target, leg_heading, margin, clearance_.HullReach())) {
+    if (LegKeepsMargin(pose_clearance, from, target, leg_heading, margin, clearance_.AxisReach())) {
       poses.push_back({target, leg_heading});
     }
   }

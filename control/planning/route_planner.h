@@ -13,9 +13,11 @@
 // monitor uses) is >= clearance_margin + kStepFloor; it is asked as BoundedClearance, exact
 // below that threshold and a lower bound above it, so the decision is the exact one. Motions are
 // checked by conservative advancement: from a checked pose with clearance (or lower bound) c the
-// next pose checked is (c - margin) / L further along, where L bounds how far any hull point moves
-// per unit of horizontal arc length (sqrt(1 + slope^2) for the CB plus HullReach / radius for the
-// yaw rotation) and the clearance is 1-Lipschitz in the hull's displacement. Every pose between two
+// next pose checked is (c - margin) / L further along, where L bounds how far any point of the
+// hull's axis moves per unit of horizontal arc length and the clearance (the axis' distance less
+// the hull radius) is 1-Lipschitz in the axis' displacement. A level axis point x ahead of the CB
+// moves at (cos yaw, sin yaw, slope) + x * curvature * (-sin yaw, cos yaw, 0), orthogonal parts,
+// so L = sqrt(1 + slope^2 + (AxisReach / radius)^2). Every pose between two
 // checks therefore keeps clearance >= margin, so no obstacle, however thin, is skipped; steps never
 // fall below kStepFloor of hull displacement because a checked pose needs margin + kStepFloor.
 //
@@ -78,7 +80,8 @@ class RoutePlanner {
   double BoundedClearance(const Vec3& position, double heading, const ObstacleStates& obstacles,
                           double needed) const;
 
-  // Hull displacement per unit of horizontal arc length for a motion of slope dz/ds.
+  // Bound on the hull axis' displacement per unit of horizontal arc length for a motion of slope
+  // dz/ds (L above).
   double DisplacementRate(double slope) const;
 
   double turning_radius() const { return radius_; }

@@ -500,4 +500,8 @@ double HullClearance::HullReach() const {
   return std::abs(impl_->center_offset) + impl_->hull_half_length;
 }
 
+double HullClearance::AxisReach() const {
+  return std::abs(impl_->center_offset) + impl_->axis_half;
+}
+
 }  // namespace auvsim

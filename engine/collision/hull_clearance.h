@@ -65,6 +65,9 @@ class HullClearance {
 
   // Farthest hull point from the CB (|center_offset| + length/2): the lever arm of rotation.
   double HullReach() const;
+  // Farthest point of the hull's axis segment from the CB (|center_offset| + length/2 - radius):
+  // the clearance moves no more than the axis does.
+  double AxisReach() const;
 
  private:
   struct Impl;

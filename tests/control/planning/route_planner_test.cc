@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <thread>
@@ -52,6 +54,44 @@ TEST(RoutePlanner, ClearanceIsTheCollisionMonitorsOnRandomPoses) {
     near += expected < 1.0;
   }
   EXPECT_GT(near, 100);  // many poses close to or inside the barrier
+}
+
+// The conservative advancement's step rests on DisplacementRate bounding how fast the hull's
+// axis moves along a Dubins curve: on turns and straights, level and climbing, no axis point
+// outruns it, and on a turn its fastest point comes within 1 % of it (a looser bound would only
+// cost steps).
+TEST(RoutePlanner, DisplacementRateBoundsTheHullAxisAlongDubinsCurves) {
+  const World world = Load("wreck_pass");
+  const HullSpec& hull = world.spec.vehicle.hull;
+  const double r = 0.5 * hull.diameter, axis_half = std::max(0.0, 0.5 * hull.length - r);
+  for (const double radius : {2.0, 4.4}) {
+    const RoutePlanner planner(world, radius, true);
+    for (const double slope : {0.0, 0.3}) {
+      for (const double curvature : {0.0, 1.0 / radius, -1.0 / radius}) {
+        const double rate = planner.DisplacementRate(slope);
+        // The CB's pose after arc length s from the origin heading 0.3 rad, and an axis point.
+        auto axis_point = [&](double s, double x) {
+          const double yaw0 = 0.3, yaw = yaw0 + curvature * s;
+          const Vec3 cb = curvature == 0.0
+                              ? Vec3(s * std::cos(yaw0), s * std::sin(yaw0), slope * s)
+                              : Vec3((std::sin(yaw) - std::sin(yaw0)) / curvature,
+                                     -(std::cos(yaw) - std::cos(yaw0)) / curvature, slope * s);
+          return Vec3(cb + x * Vec3(std::cos(yaw), std::sin(yaw), 0.0));
+        };
+        double fastest = 0.0;
+        const double ds = 1e-3;
+        for (double s = 0.0; s < 2 * M_PI * radius; s += 0.05) {
+          for (const double x : {hull.center_offset - axis_half, hull.center_offset,
+                                 hull.center_offset + axis_half}) {
+            fastest = std::max(fastest, (axis_point(s + ds, x) - axis_point(s, x)).norm() / ds);
+          }
+        }
+        EXPECT_LE(fastest, rate * (1 + 1e-9))
+            << "radius " << radius << " slope " << slope << " curvature " << curvature;
+        if (curvature != 0.0) EXPECT_GT(fastest, 0.99 * rate);
+      }
+    }
+  }
 }
 
 TEST(RoutePlanner, SmoothedRouteKeepsTheMarginEverywhere) {
