@@ -15,8 +15,11 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -24,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/planning/dubins_depth_space.h"
 #include "control/planning/dubins_nearest_neighbors.h"
 #include "engine/spec/scalar_parse.h"
 #include "engine/world/obstacle_motion.h"
@@ -80,6 +84,41 @@ struct Pose {
   double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
 };
 
+// Remembers a pure function's recent values, keyed by the bits of its N double arguments, in
+// 2^kSlotBits slots (a newer key takes an older one's slot): a hit is what the function returns
+// for those arguments, so a search with it decides exactly what it decides without.
+template <std::size_t N, class Value>
+class BitKeyedMemo {
+ public:
+  using Key = std::array<double, N>;
+  template <class Compute>
+  Value Get(const Key& key, const Compute& compute) {
+    Slot& slot = slots_[SlotOf(key)];
+    if (slot.filled && std::memcmp(slot.key.data(), key.data(), sizeof(Key)) == 0)
+      return slot.value;
+    slot = {true, key, compute()};
+    return slot.value;
+  }
+
+ private:
+  static constexpr int kSlotBits = 12;
+  struct Slot {
+    bool filled = false;
+    Key key{};
+    Value value{};
+  };
+  static std::size_t SlotOf(const Key& key) {
+    std::uint64_t h = 0;
+    for (const double v : key) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof(bits));
+      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+    }
+    return static_cast<std::size_t>(h >> (64 - kSlotBits));
+  }
+  std::vector<Slot> slots_ = std::vector<Slot>(std::size_t{1} << kSlotBits);
+};
+
 // States are Dubins (SE(2)) x R (z), components 0 and 1 of a compound state.
 Pose Decode(const ob::State* state) {
   const auto* compound = state->as<ob::CompoundState>();
@@ -108,6 +147,12 @@ std::string NameOf(const ClearanceSample& c) {
   return "obstacles[" + std::to_string(c.obstacle) + "]";
 }
 
+// Per unit of horizontal arc length on a Dubins curve of `radius` climbing at `slope`: a bound on
+// how far a point of a level hull axis reaching `reach` from the CB moves (route_planner.h).
+double AxisDisplacementRate(double slope, double reach, double radius) {
+  return std::sqrt(1.0 + slope * slope + std::pow(reach / radius, 2));
+}
+
 // Conservative advancement along the Dubins x linear-z motion (route_planner.h).
 class ConservativeMotionValidator : public ob::MotionValidator {
  public:
@@ -121,8 +166,13 @@ class ConservativeMotionValidator : public ob::MotionValidator {
         reach_(reach),
         max_slope_(max_slope) {}
 
+  // Memoised: RRT* checks many motions twice (a neighbour's to the new state, then the reverse
+  // is a different motion, but the rewiring and the path shortening ask again), and every
+  // shortening step re-checks the whole path.
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    return Check(s1, s2, nullptr);
+    const Pose a = Decode(s1), b = Decode(s2);
+    return checked_.Get({a.x, a.y, a.z, a.yaw, b.x, b.y, b.z, b.yaw},
+                        [&] { return Check(s1, s2, nullptr); });
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
@@ -151,7 +201,7 @@ class ConservativeMotionValidator : public ob::MotionValidator {
     };
     if (dz > max_slope_ * horizontal + 1e-9) return fail();
     const double slope = horizontal > 0.0 ? dz / horizontal : 0.0;
-    const double total = horizontal * (std::sqrt(1.0 + slope * slope) + reach_ / radius_);
+    const double total = horizontal * AxisDisplacementRate(slope, reach_, radius_);
     ob::State* state = si_->allocState();
     ob::State* se2 = state->as<ob::CompoundState>()->components[0];
     double t = 0.0;
@@ -177,12 +227,13 @@ class ConservativeMotionValidator : public ob::MotionValidator {
 
   ClearanceFn clearance_;
   double margin_, radius_, reach_, max_slope_;
+  mutable BitKeyedMemo<8, bool> checked_;
 };
 
 // The route's last leg, from the searched path's end (within the goal tolerance) to the goal
 // itself: a turn on the spot to the leg's heading, then a straight line. Checked by the same
-// conservative advancement as the search's motions, with a hull point moving at most `reach`
-// per radian of yaw and one metre per metre of the line.
+// conservative advancement as the search's motions, with a point of the hull's axis moving at
+// most `reach` per radian of yaw and one metre per metre of the line.
 bool LegKeepsMargin(const std::function<double(const Pose&)>& clearance, const Pose& from,
                     const Vec3& to, double heading, double margin, double reach) {
   const double turn = std::remainder(heading - from.yaw, 2.0 * M_PI);
@@ -240,6 +291,20 @@ void FreeEndHeading(const ob::SpaceInformationPtr& si, og::PathGeometric* path) 
   }
   si->freeState(candidate);
 }
+
+// RRT* with DubinsNearestNeighbors, exact where OMPL's default (GNAT) is approximate.
+class DubinsRRTstar : public og::RRTstar {
+ public:
+  DubinsRRTstar(const ob::SpaceInformationPtr& si, double radius)
+      : og::RRTstar(si), radius_(radius) {}
+  void setup() override {
+    if (!nn_) nn_ = std::make_shared<DubinsNearestNeighbors<Motion*>>(radius_);
+    og::RRTstar::setup();
+  }
+
+ private:
+  double radius_;
+};
 
 // The goal: any heading at the goal position (depth only in 3-D), within the goal tolerance.
 class PositionGoal : public ob::GoalSampleableRegion {
@@ -303,7 +368,7 @@ double RoutePlanner::BoundedClearance(const Vec3& position, double heading,
 }
 
 double RoutePlanner::DisplacementRate(double slope) const {
-  return std::sqrt(1.0 + slope * slope) + clearance_.HullReach() / radius_;
+  return AxisDisplacementRate(slope, clearance_.AxisReach(), radius_);
 }
 
 PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& goal,
@@ -368,23 +433,24 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
     // The horizontal model holds the start depth: a degenerate depth interval.
     depth->setBounds(route_z - 1e-9, route_z + 1e-9);
   }
-  auto space = std::make_shared<ob::CompoundStateSpace>();
-  space->addSubspace(dubins, 1.0);
-  space->addSubspace(depth, 1.0);
-  space->lock();
+  auto space = std::make_shared<DubinsDepthSpace>(dubins, depth);
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
   // Exact below margin + kStepFloor, a lower bound above: the same validity decisions as the
   // exact clearance, and a conservative step no longer than the exact one.
-  auto pose_clearance = [this, &obstacles, margin](const Pose& p) {
-    return BoundedClearance(Vec3(p.x, p.y, p.z), p.yaw, obstacles, margin + kStepFloor);
+  // Memoised: a motion's first pose is a state whose clearance an earlier check measured.
+  auto memo = std::make_shared<BitKeyedMemo<4, double>>();
+  auto pose_clearance = [this, &obstacles, margin, memo](const Pose& p) {
+    return memo->Get({p.x, p.y, p.z, p.yaw}, [&] {
+      return BoundedClearance(Vec3(p.x, p.y, p.z), p.yaw, obstacles, margin + kStepFloor);
+    });
   };
   si->setStateValidityChecker([pose_clearance, margin](const ob::State* s) {
     return pose_clearance(Decode(s)) >= margin + kStepFloor;
   });
   const double max_slope = three_d_ ? std::tan(spec_.max_climb_angle) : kInf;
   si->setMotionValidator(std::make_shared<ConservativeMotionValidator>(
-      si, pose_clearance, margin, radius_, clearance_.HullReach(), max_slope));
+      si, pose_clearance, margin, radius_, clearance_.AxisReach(), max_slope));
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -398,9 +464,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   if (spec_.kind == "prm_star") {
     planner = std::make_shared<og::LazyPRMstar>(si);
   } else {
-    auto rrt = std::make_shared<og::RRTstar>(si);
-    rrt->setNearestNeighbors<DubinsNearestNeighbors>();  // exact, where GNAT is approximate
-    planner = rrt;
+    planner = std::make_shared<DubinsRRTstar>(si, radius_);
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
@@ -490,7 +554,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
     const double leg_heading =
         std::hypot(d.x(), d.y()) > 1e-9 ? std::atan2(d.y(), d.x()) : poses.back().heading;
     const Pose from{end.x(), end.y(), end.z(), poses.back().heading};
-    if (LegKeepsMargin(pose_clearance, from, target, leg_heading, margin, clearance_.HullReach())) {
+    if (LegKeepsMargin(pose_clearance, from, target, leg_heading, margin, clearance_.AxisReach())) {
       poses.push_back({target, leg_heading});
     }
   }
