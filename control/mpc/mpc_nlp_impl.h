@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -72,12 +73,18 @@ class MpcNlp final : public MpcNlpBase {
     zl_.assign(n_, 0.0);
     zu_.assign(n_, 0.0);
     lambda_.assign(m_, 0.0);
+    steps_.resize(p_);
+    obstacle_jets_.resize((p_ + 1) * rows_per_stage_);
+    obstacle_jet_ready_.assign(obstacle_jets_.size(), 0);
   }
 
   int StateSize() const override { return kNx; }
   int InputSize() const override { return kNu; }
 
-  void SetParameters(const MpcParameters& parameters) override { par_ = parameters; }
+  void SetParameters(const MpcParameters& parameters) override {
+    par_ = parameters;
+    point_cached_ = false;  // the cached obstacle jets are the old parameters'
+  }
 
   bool HasSolution() const override { return has_solution_; }
   bool LastSolveSucceeded() const override { return last_ok_; }
@@ -110,7 +117,9 @@ class MpcNlp final : public MpcNlpBase {
   }
 
   Eigen::MatrixXd StateJacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override {
-    return StepJacobian(x.data(), u.data()).template leftCols<kNx>();
+    StepDerivatives step;
+    EvaluateStep(x.data(), u.data(), &step);
+    return step.jacobian.template leftCols<kNx>();
   }
 
   bool PrepareStart(int steps, bool resimulate = true) override {
@@ -284,12 +293,12 @@ class MpcNlp final : public MpcNlpBase {
     return true;
   }
 
-  bool eval_g(Index, const Number* z, bool, Index, Number* g) override {
+  bool eval_g(Index, const Number* z, bool new_x, Index, Number* g) override {
     ScopedCallbackTimer timer(&callback_times_.g);
+    UsePoint(z, new_x);
+    const std::vector<StepDerivatives>& steps = StepsAtPoint();
     for (int k = 0; k < p_; ++k) {
-      double xn[kNx];
-      model_.Step(z + X(k), z + U(k), xn);
-      for (int i = 0; i < kNx; ++i) g[k * kNx + i] = z[X(k + 1) + i] - xn[i];
+      for (int i = 0; i < kNx; ++i) g[k * kNx + i] = z[X(k + 1) + i] - steps[k].value[i];
     }
     for (int k = 1; k <= p_; ++k) {
       for (int j = 0; j < config_.obstacle_slots; ++j) {
@@ -309,19 +318,19 @@ class MpcNlp final : public MpcNlpBase {
     return true;
   }
 
-  bool eval_jac_g(Index, const Number* z, bool, Index, Index, Index* iRow, Index* jCol,
+  bool eval_jac_g(Index, const Number* z, bool new_x, Index, Index, Index* iRow, Index* jCol,
                   Number* values) override {
     ScopedCallbackTimer timer(&callback_times_.jac_g);
+    if (values) UsePoint(z, new_x);
     int e = 0;
     const double decay = 1.0 - config_.cbf_gamma;
     for (int k = 0; k < p_; ++k) {
-      Eigen::Matrix<double, kNx, kNb> J;
-      if (values) J = StepJacobian(z + X(k), z + U(k));
+      const Eigen::Matrix<double, kNx, kNb>* J = values ? &StepsAtPoint()[k].jacobian : nullptr;
       for (int i = 0; i < kNx; ++i) {
         const int row = k * kNx + i;
         for (int c = 0; c < kNb; ++c) {
           if (values) {
-            values[e++] = -J(i, c);
+            values[e++] = -(*J)(i, c);
           } else {
             iRow[e] = row;
             jCol[e++] = X(k) + c;
@@ -339,14 +348,12 @@ class MpcNlp final : public MpcNlpBase {
       for (int j = 0; j < config_.obstacle_slots; ++j) {
         for (int b = 0; b < balls_; ++b) {
           const int row = ObsRow(k, j, b);
-          Jet2<5> hk, hprev;
-          if (values && Enabled(j)) {
-            hk = HJet(z + X(k), k, j, b);
-            hprev = HJet(z + X(k - 1), k - 1, j, b);
-          }
+          const bool enabled = values && Enabled(j);
+          const Jet2<5>* hk = enabled ? &ObstacleJetAtPoint(k, j, b) : nullptr;
+          const Jet2<5>* hprev = enabled ? &ObstacleJetAtPoint(k - 1, j, b) : nullptr;
           for (int q : pose_vars_) {
             if (values) {
-              values[e++] = Enabled(j) ? hk.g[q] : 0.0;
+              values[e++] = enabled ? hk->g[q] : 0.0;
             } else {
               iRow[e] = row;
               jCol[e++] = X(k) + Model::kPose[q];
@@ -354,7 +361,7 @@ class MpcNlp final : public MpcNlpBase {
           }
           for (int q : pose_vars_) {
             if (values) {
-              values[e++] = Enabled(j) ? -decay * hprev.g[q] : 0.0;
+              values[e++] = enabled ? -decay * hprev->g[q] : 0.0;
             } else {
               iRow[e] = row;
               jCol[e++] = X(k - 1) + Model::kPose[q];
@@ -387,8 +394,8 @@ class MpcNlp final : public MpcNlpBase {
     return true;
   }
 
-  bool eval_h(Index, const Number* z, bool, Number obj_factor, Index, const Number* lambda, bool,
-              Index, Index* iRow, Index* jCol, Number* values) override {
+  bool eval_h(Index, const Number* z, bool new_x, Number obj_factor, Index, const Number* lambda,
+              bool, Index, Index* iRow, Index* jCol, Number* values) override {
     ScopedCallbackTimer timer(&callback_times_.h);
     if (!values) {
       int e = 0;
@@ -413,6 +420,7 @@ class MpcNlp final : public MpcNlpBase {
       }
       return true;
     }
+    UsePoint(z, new_x);
     std::vector<Eigen::Matrix<double, kNb, kNb>> blocks(p_ + 1);
     for (auto& block : blocks) block.setZero();
     for (int k = 0; k < p_; ++k) {
@@ -424,7 +432,10 @@ class MpcNlp final : public MpcNlpBase {
         double d = config_.R[i] + config_.S[i] + (k < p_ - 1 ? config_.S[i] : 0.0);
         B(kNx + i, kNx + i) += 2.0 * obj_factor * d;
       }
-      B -= StepLagrangianHessian(z + X(k), z + U(k), lambda + k * kNx);
+      // Zero multipliers weigh the step's curvature by zero: the pass is skipped, same block.
+      if (AnyNonzero(lambda + k * kNx)) {
+        B -= StepLagrangianHessian(z + X(k), z + U(k), lambda + k * kNx);
+      }
     }
     for (int i = 0; i < kNx; ++i) blocks[p_](i, i) += 2.0 * obj_factor * config_.Q[i];
     const double decay = 1.0 - config_.cbf_gamma;
@@ -434,9 +445,9 @@ class MpcNlp final : public MpcNlpBase {
         for (int b = 0; b < balls_; ++b) {
           const double mu = lambda[ObsRow(k, j, b)];
           if (mu == 0.0) continue;
-          AddPoseHessian(HJet(z + X(k), k, j, b), mu, &blocks[k]);
+          AddPoseHessian(ObstacleJetAtPoint(k, j, b), mu, &blocks[k]);
           if (decay != 0.0)
-            AddPoseHessian(HJet(z + X(k - 1), k - 1, j, b), -mu * decay, &blocks[k - 1]);
+            AddPoseHessian(ObstacleJetAtPoint(k - 1, j, b), -mu * decay, &blocks[k - 1]);
         }
       }
       for (int r = 0; r < soft_.size(); ++r) {
@@ -543,15 +554,56 @@ class MpcNlp final : public MpcNlpBase {
     }
   }
 
-  Eigen::Matrix<double, kNx, kNb> StepJacobian(const double* x, const double* u) const {
+  // f(x, u) and its Jacobian over [x; u] from one Jet1 pass. The jets' value arithmetic is the
+  // double step's operation for operation, so `value` equals model_.Step bit for bit
+  // (MpcNlpCacheTest in mpc_derivatives_test checks it).
+  struct StepDerivatives {
+    Eigen::Matrix<double, kNx, 1> value;
+    Eigen::Matrix<double, kNx, kNb> jacobian;
+  };
+  void EvaluateStep(const double* x, const double* u, StepDerivatives* out) const {
     using J1 = Jet1<kNb>;
     J1 xs[kNx], us[kNu], xn[kNx];
     for (int i = 0; i < kNx; ++i) xs[i] = J1::Variable(x[i], i);
     for (int i = 0; i < kNu; ++i) us[i] = J1::Variable(u[i], kNx + i);
     model_.Step(xs, us, xn);
-    Eigen::Matrix<double, kNx, kNb> J;
-    for (int i = 0; i < kNx; ++i) J.row(i) = xn[i].g.transpose();
-    return J;
+    for (int i = 0; i < kNx; ++i) {
+      out->value[i] = xn[i].v;
+      out->jacobian.row(i) = xn[i].g.transpose();
+    }
+  }
+  static bool AnyNonzero(const double* stage_lambda) {
+    return std::any_of(stage_lambda, stage_lambda + kNx, [](double l) { return l != 0.0; });
+  }
+
+  // The per-point cache of the Ipopt callbacks: Ipopt evaluates g, the Jacobian and the Hessian
+  // at one point, so each stage's step (value and Jacobian, one pass) and each obstacle jet are
+  // computed once per point and shared. The key is the point itself: new_x true starts a new
+  // one, and new_x false is still checked against the cached point (a caller may pass false
+  // for a point this NLP has not seen since; it is then evaluated afresh).
+  void UsePoint(const Number* z, bool new_x) {
+    if (!new_x && point_cached_ && std::equal(z, z + n_, cached_point_.begin())) return;
+    cached_point_.assign(z, z + n_);
+    point_cached_ = true;
+    steps_ready_ = false;
+    std::fill(obstacle_jet_ready_.begin(), obstacle_jet_ready_.end(), 0);
+  }
+  const std::vector<StepDerivatives>& StepsAtPoint() {
+    if (!steps_ready_) {
+      const double* z = cached_point_.data();
+      for (int k = 0; k < p_; ++k) EvaluateStep(z + X(k), z + U(k), &steps_[k]);
+      steps_ready_ = true;
+    }
+    return steps_;
+  }
+  // The obstacle jet of slot j, ball b at stage k = 0..p of the cached point.
+  const Jet2<5>& ObstacleJetAtPoint(int k, int j, int b) {
+    const int index = (k * config_.obstacle_slots + j) * balls_ + b;
+    if (!obstacle_jet_ready_[index]) {
+      obstacle_jets_[index] = HJet(cached_point_.data() + X(k), k, j, b);
+      obstacle_jet_ready_[index] = 1;
+    }
+    return obstacle_jets_[index];
   }
 
   // sum_i lambda_i * Hessian(f_i) over the block [x; u].
@@ -607,8 +659,16 @@ class MpcNlp final : public MpcNlpBase {
     OcpQp qp;
     qp.x0 = Eigen::VectorXd::Zero(kNxAug);
     qp.stages.reserve(p_ + 1);
-    Eigen::Matrix<double, kNx, kNb> J;
-    double xn[kNx];
+    // Stage k's obstacle rows read the jets of stages k and k + 1: each is evaluated once.
+    std::vector<Jet2<5>> jets((p_ + 1) * ns);
+    for (int k = 0; k <= p_; ++k) {
+      for (int j = 0; j < config_.obstacle_slots; ++j) {
+        if (!Enabled(j)) continue;
+        for (int b = 0; b < balls_; ++b) jets[k * ns + j * balls_ + b] = HJet(&z_[X(k)], k, j, b);
+      }
+    }
+    StepDerivatives step;
+    const Eigen::Matrix<double, kNx, kNb>& J = step.jacobian;
     for (int k = 0; k <= p_; ++k) {
       const bool last = k == p_;
       const int nv = last ? 0 : kNu + ns + nsoft;
@@ -635,17 +695,21 @@ class MpcNlp final : public MpcNlpBase {
       }
       if (!last) {
         const double* u = &z_[U(k)];
-        J = StepJacobian(x, u);
-        model_.Step(x, u, xn);
-        const Eigen::Matrix<double, kNb, kNb> curvature =
-            ConvexPart(-StepLagrangianHessian(x, u, &lambda_[k * kNx]));
-        st.Q.template topLeftCorner<kNx, kNx>() += curvature.template topLeftCorner<kNx, kNx>();
-        st.S.template topLeftCorner<kNu, kNx>() += curvature.template bottomLeftCorner<kNu, kNx>();
-        st.R.template topLeftCorner<kNu, kNu>() += curvature.template bottomRightCorner<kNu, kNu>();
+        EvaluateStep(x, u, &step);
+        // Zero multipliers (a cold start) give a zero curvature: nothing to add, no eigen-solve.
+        if (AnyNonzero(&lambda_[k * kNx])) {
+          const Eigen::Matrix<double, kNb, kNb> curvature =
+              ConvexPart(-StepLagrangianHessian(x, u, &lambda_[k * kNx]));
+          st.Q.template topLeftCorner<kNx, kNx>() += curvature.template topLeftCorner<kNx, kNx>();
+          st.S.template topLeftCorner<kNu, kNx>() +=
+              curvature.template bottomLeftCorner<kNu, kNx>();
+          st.R.template topLeftCorner<kNu, kNu>() +=
+              curvature.template bottomRightCorner<kNu, kNu>();
+        }
         st.A.template topLeftCorner<kNx, kNx>() = J.template leftCols<kNx>();
         st.B.template topLeftCorner<kNx, kNu>() = J.template rightCols<kNu>();
         for (int i = 0; i < kNu; ++i) st.B(kNx + i, i) = 1.0;
-        for (int i = 0; i < kNx; ++i) st.b[i] = xn[i] - z_[X(k + 1) + i];
+        for (int i = 0; i < kNx; ++i) st.b[i] = step.value[i] - z_[X(k + 1) + i];
         for (int i = 0; i < kNu; ++i) {
           const double du = u[i] - PreviousInput(z_.data(), k, i);
           st.R(i, i) += 2.0 * (config_.R[i] + config_.S[i]);
@@ -669,8 +733,8 @@ class MpcNlp final : public MpcNlpBase {
         for (int j = 0; j < config_.obstacle_slots; ++j) {
           if (!Enabled(j)) continue;
           for (int b = 0; b < balls_; ++b) {
-            const Jet2<5> next = HJet(&z_[X(k + 1)], k + 1, j, b);
-            const Jet2<5> now = HJet(x, k, j, b);
+            const Jet2<5>& next = jets[(k + 1) * ns + j * balls_ + b];
+            const Jet2<5>& now = jets[k * ns + j * balls_ + b];
             Eigen::Matrix<double, 1, kNx> g_next = Eigen::Matrix<double, 1, kNx>::Zero();
             Eigen::Matrix<double, 1, kNx> g_now = Eigen::Matrix<double, 1, kNx>::Zero();
             for (int q : pose_vars_) {
@@ -820,6 +884,13 @@ class MpcNlp final : public MpcNlpBase {
   std::vector<double> z_, zl_, zu_, lambda_;                // next starting point
   std::vector<double> sol_, sol_zl_, sol_zu_, sol_lambda_;  // last successful solution
   std::vector<int> sol_slot_ids_;
+  // The callbacks' per-point cache (UsePoint).
+  std::vector<double> cached_point_;
+  bool point_cached_ = false;
+  bool steps_ready_ = false;
+  std::vector<StepDerivatives> steps_;
+  std::vector<Jet2<5>> obstacle_jets_;  // [stage 0..p][slot][ball]
+  std::vector<std::uint8_t> obstacle_jet_ready_;
   bool has_solution_ = false;
   bool last_ok_ = false;
   bool last_inexact_ = false;

@@ -5,6 +5,7 @@
 // acceleration inputs join the Hessian.
 // Tolerance: |exact - fd| <= 1e-4 * (1 + |exact|) with step 1e-6 (the FD truncation error of
 // these smooth functions is ~1e-8 relative; v|v| terms are kept away from v = 0).
+// MpcNlpCacheTest: the callbacks' per-point cache gives what an NLP caching nothing gives.
 
 #include <gtest/gtest.h>
 
@@ -192,6 +193,128 @@ void CheckDerivatives(const Model& model, bool planar_only, bool soft_state_rows
   EXPECT_EQ(hess_bad, 0) << "max |H - Hfd| = " << (H - Hfd).cwiseAbs().maxCoeff();
 }
 
+// What Ipopt's callbacks give at one point: g, the Jacobian's values and the Lagrangian
+// Hessian's values for fixed multipliers.
+struct PointEvaluation {
+  std::vector<double> g, jacobian, hessian;
+};
+
+// g with `new_x`, then the Jacobian and the Hessian with new_x false (Ipopt's order at an
+// iterate); `fresh_point` false passes new_x false to g as well.
+template <class Model>
+PointEvaluation Evaluate(MpcNlp<Model>* nlp, const std::vector<double>& z,
+                         const std::vector<double>& lambda, bool fresh_point) {
+  Index n, m, nnz_j, nnz_h;
+  Ipopt::TNLP::IndexStyleEnum style;
+  nlp->get_nlp_info(n, m, nnz_j, nnz_h, style);
+  PointEvaluation out{std::vector<double>(m), std::vector<double>(nnz_j),
+                      std::vector<double>(nnz_h)};
+  EXPECT_TRUE(nlp->eval_g(n, z.data(), fresh_point, m, out.g.data()));
+  EXPECT_TRUE(nlp->eval_jac_g(n, z.data(), false, m, nnz_j, nullptr, nullptr, out.jacobian.data()));
+  EXPECT_TRUE(nlp->eval_h(n, z.data(), false, 0.7, m, lambda.data(), true, nnz_h, nullptr, nullptr,
+                          out.hessian.data()));
+  return out;
+}
+
+// Each callback on its own NLP with new_x true: nothing cached can leak in.
+template <class Model>
+PointEvaluation EvaluateUncached(const Model& model, const MpcConfig& config,
+                                 const MpcParameters& parameters, const std::vector<double>& z,
+                                 const std::vector<double>& lambda) {
+  auto fresh = [&] {
+    auto nlp = std::make_unique<MpcNlp<Model>>(model, config);
+    nlp->SetParameters(parameters);
+    return nlp;
+  };
+  Index n, m, nnz_j, nnz_h;
+  Ipopt::TNLP::IndexStyleEnum style;
+  fresh()->get_nlp_info(n, m, nnz_j, nnz_h, style);
+  PointEvaluation out{std::vector<double>(m), std::vector<double>(nnz_j),
+                      std::vector<double>(nnz_h)};
+  fresh()->eval_g(n, z.data(), true, m, out.g.data());
+  fresh()->eval_jac_g(n, z.data(), true, m, nnz_j, nullptr, nullptr, out.jacobian.data());
+  fresh()->eval_h(n, z.data(), true, 0.7, m, lambda.data(), true, nnz_h, nullptr, nullptr,
+                  out.hessian.data());
+  return out;
+}
+
+void ExpectSame(const PointEvaluation& a, const PointEvaluation& b, const std::string& what) {
+  EXPECT_EQ(a.g, b.g) << what << ": constraint values";
+  EXPECT_EQ(a.jacobian, b.jacobian) << what << ": Jacobian";
+  EXPECT_EQ(a.hessian, b.hessian) << what << ": Hessian";
+}
+
+// The NLP shares one evaluation per point among g, the Jacobian and the Hessian. Its results
+// must be those of an NLP that caches nothing, bit for bit: at a point given with new_x true, at
+// one given with new_x false that was not the last point (a caller may do that), and after new
+// parameters at the same point. The dynamics rows of g come from the Jacobian's jet pass and
+// must equal the double model's step exactly.
+template <class Model>
+void CheckCachedEvaluations(const Model& model, bool planar_only) {
+  std::mt19937 rng(3);
+  const MpcConfig config = MakeConfig<Model>(4);
+  const MpcParameters parameters = MakeParameters<Model>(config, &rng, planar_only);
+  MpcNlp<Model> nlp(model, config);
+  nlp.SetParameters(parameters);
+  Index n, m, nnz_j, nnz_h;
+  Ipopt::TNLP::IndexStyleEnum style;
+  ASSERT_TRUE(nlp.get_nlp_info(n, m, nnz_j, nnz_h, style));
+  auto point = [&] {
+    std::vector<double> z = RandomPoint<Model>(n, &rng);
+    for (int k = 0; k <= config.horizon; ++k) z[k * (Model::kNx + Model::kNu)] = 1.0 + 0.1 * k;
+    return z;
+  };
+  const std::vector<double> a = point(), b = point();
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<double> lambda(m);
+  for (double& l : lambda) l = U(rng);
+  const PointEvaluation reference_a = EvaluateUncached(model, config, parameters, a, lambda);
+  const PointEvaluation reference_b = EvaluateUncached(model, config, parameters, b, lambda);
+
+  constexpr int kNb = Model::kNx + Model::kNu;
+  for (int k = 0; k < config.horizon; ++k) {
+    double next[Model::kNx];
+    model.Step(&a[k * kNb], &a[k * kNb + Model::kNx], next);
+    for (int i = 0; i < Model::kNx; ++i) {
+      EXPECT_EQ(reference_a.g[k * Model::kNx + i], a[(k + 1) * kNb + i] - next[i])
+          << "dynamics row " << i << " of stage " << k;
+    }
+  }
+
+  ExpectSame(Evaluate(&nlp, a, lambda, true), reference_a, "point a");
+  ExpectSame(Evaluate(&nlp, b, lambda, true), reference_b, "point b after a");
+  ExpectSame(Evaluate(&nlp, a, lambda, false), reference_a, "point a again, new_x false");
+  // The Jacobian and the Hessian first at a point not cached (no g there before).
+  PointEvaluation b_again = reference_b;
+  ASSERT_TRUE(
+      nlp.eval_jac_g(n, b.data(), false, m, nnz_j, nullptr, nullptr, b_again.jacobian.data()));
+  ASSERT_TRUE(nlp.eval_h(n, b.data(), false, 0.7, m, lambda.data(), true, nnz_h, nullptr, nullptr,
+                         b_again.hessian.data()));
+  ASSERT_TRUE(nlp.eval_g(n, b.data(), false, m, b_again.g.data()));
+  ExpectSame(b_again, reference_b, "point b, Jacobian first with new_x false");
+
+  // New parameters (obstacles moved) at the same point: nothing of the old ones may be reused.
+  MpcParameters moved = parameters;
+  for (auto& stage : moved.obstacles) {
+    for (StageObstacle& o : stage) o.center += Vec3(0.3, -0.2, 0.1);
+  }
+  nlp.SetParameters(moved);
+  const PointEvaluation reference_moved = EvaluateUncached(model, config, moved, b, lambda);
+  ExpectSame(Evaluate(&nlp, b, lambda, false), reference_moved, "point b, moved obstacles");
+}
+
+TEST(MpcNlpCacheTest, HorizontalModelCachedEvaluationsMatchUncached) {
+  CheckCachedEvaluations(HorizontalModel(Remus100Coefficients{}, 0.1), true);
+}
+
+TEST(MpcNlpCacheTest, ThreeDModelCachedEvaluationsMatchUncached) {
+  CheckCachedEvaluations(ThreeDModel(Remus100Coefficients{}, 0.2), false);
+}
+
+TEST(MpcNlpCacheTest, TrackingModelCachedEvaluationsMatchUncached) {
+  CheckCachedEvaluations(TrackingModel(0.1), false);
+}
+
 TEST(MpcDerivativesTest, TrackingModelMatchesFiniteDifferences) {
   CheckDerivatives(TrackingModel(0.1), false);
 }
@@ -244,6 +367,12 @@ GpResidualModel<Nominal> WithResidual(const Nominal& nominal, PredictionModel mp
 
 TEST(MpcDerivativesTest, GpTrackingModelMatchesFiniteDifferences) {
   CheckDerivatives(WithResidual(TrackingModel(0.1), PredictionModel::kTracking6Dof), false);
+}
+
+TEST(MpcNlpCacheTest, GpHorizontalModelCachedEvaluationsMatchUncached) {
+  CheckCachedEvaluations(
+      WithResidual(HorizontalModel(Remus100Coefficients{}, 0.1), PredictionModel::kHorizontal),
+      true);
 }
 
 TEST(MpcDerivativesTest, GpHorizontalModelMatchesFiniteDifferences) {
