@@ -293,9 +293,9 @@ class MpcNlp final : public MpcNlpBase {
     return true;
   }
 
-  bool eval_g(Index, const Number* z, bool new_x, Index, Number* g) override {
+  bool eval_g(Index, const Number* z, bool, Index, Number* g) override {
     ScopedCallbackTimer timer(&callback_times_.g);
-    UsePoint(z, new_x);
+    UsePoint(z);
     const std::vector<StepDerivatives>& steps = StepsAtPoint();
     for (int k = 0; k < p_; ++k) {
       for (int i = 0; i < kNx; ++i) g[k * kNx + i] = z[X(k + 1) + i] - steps[k].value[i];
@@ -318,10 +318,10 @@ class MpcNlp final : public MpcNlpBase {
     return true;
   }
 
-  bool eval_jac_g(Index, const Number* z, bool new_x, Index, Index, Index* iRow, Index* jCol,
+  bool eval_jac_g(Index, const Number* z, bool, Index, Index, Index* iRow, Index* jCol,
                   Number* values) override {
     ScopedCallbackTimer timer(&callback_times_.jac_g);
-    if (values) UsePoint(z, new_x);
+    if (values) UsePoint(z);
     int e = 0;
     const double decay = 1.0 - config_.cbf_gamma;
     for (int k = 0; k < p_; ++k) {
@@ -394,8 +394,8 @@ class MpcNlp final : public MpcNlpBase {
     return true;
   }
 
-  bool eval_h(Index, const Number* z, bool new_x, Number obj_factor, Index, const Number* lambda,
-              bool, Index, Index* iRow, Index* jCol, Number* values) override {
+  bool eval_h(Index, const Number* z, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* iRow, Index* jCol, Number* values) override {
     ScopedCallbackTimer timer(&callback_times_.h);
     if (!values) {
       int e = 0;
@@ -420,7 +420,7 @@ class MpcNlp final : public MpcNlpBase {
       }
       return true;
     }
-    UsePoint(z, new_x);
+    UsePoint(z);
     std::vector<Eigen::Matrix<double, kNb, kNb>> blocks(p_ + 1);
     for (auto& block : blocks) block.setZero();
     for (int k = 0; k < p_; ++k) {
@@ -578,11 +578,13 @@ class MpcNlp final : public MpcNlpBase {
 
   // The per-point cache of the Ipopt callbacks: Ipopt evaluates g, the Jacobian and the Hessian
   // at one point, so each stage's step (value and Jacobian, one pass) and each obstacle jet are
-  // computed once per point and shared. The key is the point itself: new_x true starts a new
-  // one, and new_x false is still checked against the cached point (a caller may pass false
-  // for a point this NLP has not seen since; it is then evaluated afresh).
-  void UsePoint(const Number* z, bool new_x) {
-    if (!new_x && point_cached_ && std::equal(z, z + n_, cached_point_.begin())) return;
+  // computed once per point and shared. The key is the point's values, not Ipopt's new_x: in
+  // every solve Ipopt passes new_x false to the first Jacobian (after the gradient, at a point
+  // this NLP has not evaluated under the new parameters) and new_x true to the g that follows at
+  // that same point. SetParameters drops the cache (the obstacle jets depend on it, and a GP
+  // model's online update happens between solves).
+  void UsePoint(const Number* z) {
+    if (point_cached_ && std::equal(z, z + n_, cached_point_.begin())) return;
     cached_point_.assign(z, z + n_);
     point_cached_ = true;
     steps_ready_ = false;
