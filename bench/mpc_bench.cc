@@ -3,19 +3,27 @@
 // models on the paper's worlds. Reports the solve-time median, p95 and max, iterations and the
 // closed-loop real-time factor (simulated / wall time). With --profile, also the split of a mean
 // solve (ms) into our TNLP callbacks (f, grad f, g, Jacobian, Hessian), the linear solver (MUMPS)
-// and Ipopt itself.
+// and Ipopt itself. ClosedLoop/gp_mpc_* runs the GP-MPC of the 6-DOF case's world
+// (worlds/gp/track_spiral_feasible_gp_mpc.yaml: the spiral of the GP issue's headline, the same
+// plant and MPC configuration plus the world's residual GP, trained once outside the timing) next
+// to its MPC.
 //   build-*/mpc_bench --benchmark_counters_tabular=true [--profile]
 // Targets (issue 14): Ipopt horizontal p=15 <= 3 ms, 3-D p=10 <= 5 ms, 6-DOF p=20 <= 5 ms median,
-// closed loop >= 30x real time; sqp_rti horizontal <= 0.3 ms, 3-D <= 0.5 ms, >= 300x real time.
+// closed loop >= 30x real time, GP-MPC <= 1.5x its MPC; sqp_rti horizontal <= 0.3 ms,
+// 3-D <= 0.5 ms, >= 300x real time.
 // MUMPS is not thread-safe: benchmarks run one at a time.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstring>
+#include <map>
+#include <memory>
 #include <string>
 #include <utility>
 
+#include "control/gp_mpc/gp_mpc_controller.h"
+#include "control/gp_mpc/gp_residual_model.h"
 #include "control/mpc/mpc_controller.h"
 #include "engine/sim/simulation.h"
 #include "engine/spec/load_world.h"
@@ -26,15 +34,30 @@ namespace {
 
 bool g_profile = false;  // --profile
 
+// The residual GP of a GP-MPC world, trained (or loaded) once per world: Google Benchmark runs
+// a benchmark once per repetition, and training is not what is measured.
+std::shared_ptr<const ResidualGpSlot> CachedResidual(const std::string& world_file,
+                                                     const World& world) {
+  static std::map<std::string, std::shared_ptr<const ResidualGpSlot>> cache;
+  std::shared_ptr<const ResidualGpSlot>& slot = cache[world_file];
+  if (!slot)
+    slot = std::make_shared<const ResidualGpSlot>(ResidualGpSlot{ObtainResidualGp(world).model});
+  return slot;
+}
+
+// `with_gp`: the world is a GP-MPC one (controller.kind gp_mpc), run with its residual GP.
 void ClosedLoop(benchmark::State& state, const std::string& world_file, double seconds,
-                const std::string& solver) {
+                const std::string& solver, bool with_gp) {
   const LoadedWorld loaded = LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/" + world_file,
                                            {"controller.mpc.solver=" + solver});
   const World world = CompileWorld(loaded);
+  const std::shared_ptr<const ResidualGpSlot> residual =
+      with_gp ? CachedResidual(world_file, world) : nullptr;
   std::map<std::string, double> mpc, profile;
   double wall = 0.0, simulated = 0.0;
   for (auto _ : state) {
-    Simulation simulation(world, MakeMpcController(world));
+    Simulation simulation(
+        world, with_gp ? MakeResidualMpcController(world, residual) : MakeMpcController(world));
     const auto start = std::chrono::steady_clock::now();
     simulation.AdvanceTo(seconds);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -58,18 +81,21 @@ void ClosedLoop(benchmark::State& state, const std::string& world_file, double s
   }
 }
 
-// The three models' loops, each with Ipopt to convergence and with one SQP step per period on
-// the structured QP (controller.mpc.solver); registered as ClosedLoop/<name> and
-// ClosedLoop/sqp_rti_<name>.
+// The three models' loops and the GP-MPC one, each with Ipopt to convergence and with one SQP
+// step per period on the structured QP (controller.mpc.solver); registered as
+// ClosedLoop/<name> and ClosedLoop/sqp_rti_<name>.
 struct Case {
   const char* name;
   const char* world;
   double seconds;
+  bool with_gp;
 };
 constexpr Case kCases[] = {
-    {"horizontal_p15_static_c", "worlds/paper/static_c.yaml", 60.0},
-    {"model3d_p10_3d_a", "worlds/paper/3d_a.yaml", 60.0},
-    {"tracking6dof_p20_spiral_feasible", "worlds/paper/track_spiral_feasible.yaml", 40.0},
+    {"horizontal_p15_static_c", "worlds/paper/static_c.yaml", 60.0, false},
+    {"model3d_p10_3d_a", "worlds/paper/3d_a.yaml", 60.0, false},
+    {"tracking6dof_p20_spiral_feasible", "worlds/paper/track_spiral_feasible.yaml", 40.0, false},
+    {"gp_mpc_tracking6dof_p20_spiral_feasible", "worlds/gp/track_spiral_feasible_gp_mpc.yaml", 40.0,
+     true},
 };
 
 void RegisterClosedLoops() {
@@ -77,7 +103,8 @@ void RegisterClosedLoops() {
   for (const auto& [solver, prefix] : solvers) {
     for (const Case& c : kCases) {
       benchmark::RegisterBenchmark((std::string("ClosedLoop/") + prefix + c.name).c_str(),
-                                   ClosedLoop, std::string(c.world), c.seconds, std::string(solver))
+                                   ClosedLoop, std::string(c.world), c.seconds, std::string(solver),
+                                   c.with_gp)
           ->Iterations(1)
           ->Unit(benchmark::kSecond);
     }
