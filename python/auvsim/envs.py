@@ -180,7 +180,7 @@ class _AuvEnv(_EnvBase):
     def _begin_episode(self, drawn):
         """The second half of reset, after the simulation's: (observation, info)."""
         self._constants = self._episode_constants()
-        self._memory = self._initial_memory(_auvsim._observe([self.sim]))
+        self._memory = self._initial_memory()
         consts, memory = _stack([self._constants]), self._memory_batch()
         batch = _auvsim._observe([self.sim], *self._native_terms(consts, memory))
         obs = self._evaluate(batch, consts, memory)[0][0]
@@ -288,8 +288,8 @@ class AvoidanceEnv(_AuvEnv):
                 "sizes": np.array(sizes, dtype=np.float64).reshape(-1),
                 "duration": np.float64(self.sim.duration)}
 
-    def _initial_memory(self, batch):
-        return {"distance": float(np.linalg.norm(self._constants["goal"] - batch["state"][0, :3]))}
+    def _initial_memory(self):
+        return {"distance": float(np.linalg.norm(self._constants["goal"] - self.sim.state[:3]))}
 
     @classmethod
     def _native_terms(cls, consts, memory):
@@ -328,7 +328,7 @@ class TrackingEnv(_AuvEnv):
         return {"world": self.world, "duration": np.float64(self.sim.duration),
                 "period": np.float64(self.world.control_period)}
 
-    def _initial_memory(self, batch):
+    def _initial_memory(self):
         return {}
 
     @classmethod

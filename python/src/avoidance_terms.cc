@@ -2,25 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 
+#include "engine/geometry/pose.h"
+
 namespace auvsim::python {
-namespace {
-
-// R^T v for R = Rz(psi) Ry(theta) Rx(phi): a NED vector in the body frame.
-Vec3 ToBody(const Vec3& euler, const Vec3& v) {
-  const double cf = std::cos(euler[0]), sf = std::sin(euler[0]);
-  const double ct = std::cos(euler[1]), st = std::sin(euler[1]);
-  const double cp = std::cos(euler[2]), sp = std::sin(euler[2]);
-  Eigen::Matrix3d r;
-  r << cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,  //
-      sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,   //
-      -st, ct * sf, ct * cf;
-  return r.transpose() * v;
-}
-
-}  // namespace
 
 AvoidanceTerms EvaluateAvoidance(const Simulation& s, const AvoidanceEpisode& episode,
                                  double previous_distance) {
@@ -31,8 +17,10 @@ AvoidanceTerms EvaluateAvoidance(const Simulation& s, const AvoidanceEpisode& ep
   float* o = out.observation.data();
   for (int i = 0; i < 6; ++i) o[i] = static_cast<float>(m.nu[i]);
   for (int i = 0; i < 3; ++i) o[6 + i] = static_cast<float>(m.euler[i]);
+  // NED vectors into the body frame: R^T v, R from the measured attitude, once per evaluation.
+  const Mat3 to_body = RotationFromEuler(m.euler).transpose();
   const Vec3 to_goal = goal - m.position;
-  const Vec3 goal_body = ToBody(m.euler, to_goal);
+  const Vec3 goal_body = to_body * to_goal;
   for (int i = 0; i < 3; ++i) o[9 + i] = static_cast<float>(goal_body[i]);
   o[12] = static_cast<float>(to_goal.norm());
   o[13] = static_cast<float>(std::min(std::max(s.clearance(), -1.0), T::kFar));
@@ -43,8 +31,7 @@ AvoidanceTerms EvaluateAvoidance(const Simulation& s, const AvoidanceEpisode& ep
   std::vector<double> range(count);
   for (int j = 0; j < count; ++j) {
     const double size = j < episode.size_count ? episode.sizes[j] : 0.0;
-    const double r = (obstacles[j].position - m.position).norm() - size;
-    range[j] = std::isfinite(r) ? r : std::numeric_limits<double>::infinity();
+    range[j] = (obstacles[j].position - m.position).norm() - size;
   }
   const int k = std::min(T::kNearest, count);
   std::vector<int> order(count);
@@ -56,8 +43,8 @@ AvoidanceTerms EvaluateAvoidance(const Simulation& s, const AvoidanceEpisode& ep
     float* row = o + 14 + 4 * q;
     row[0] = row[1] = row[2] = 0.0f;
     row[3] = static_cast<float>(T::kFar);
-    if (q >= k || !std::isfinite(range[order[q]])) continue;
-    const Vec3 body = ToBody(m.euler, obstacles[order[q]].position - m.position);
+    if (q >= k) continue;
+    const Vec3 body = to_body * (obstacles[order[q]].position - m.position);
     for (int i = 0; i < 3; ++i) row[i] = static_cast<float>(body[i]);
     row[3] = static_cast<float>(std::min(range[order[q]], T::kFar));
   }
