@@ -83,7 +83,7 @@ class MpcNlp final : public MpcNlpBase {
 
   void SetParameters(const MpcParameters& parameters) override {
     par_ = parameters;
-    point_cached_ = false;  // the cached obstacle jets are the old parameters'
+    cached_point_.clear();  // the cached obstacle jets are the old parameters'
   }
 
   bool HasSolution() const override { return has_solution_; }
@@ -576,17 +576,18 @@ class MpcNlp final : public MpcNlpBase {
     return std::any_of(stage_lambda, stage_lambda + kNx, [](double l) { return l != 0.0; });
   }
 
-  // The per-point cache of the Ipopt callbacks: Ipopt evaluates g, the Jacobian and the Hessian
-  // at one point, so each stage's step (value and Jacobian, one pass) and each obstacle jet are
-  // computed once per point and shared. The key is the point's values, not Ipopt's new_x: in
-  // every solve Ipopt passes new_x false to the first Jacobian (after the gradient, at a point
-  // this NLP has not evaluated under the new parameters) and new_x true to the g that follows at
-  // that same point. SetParameters drops the cache (the obstacle jets depend on it, and a GP
-  // model's online update happens between solves).
+  // The per-point cache of the Ipopt callbacks (and of the SQP step's linearisation): Ipopt
+  // evaluates g, the Jacobian and the Hessian at one point, so each stage's step (value and
+  // Jacobian, one pass) and each obstacle jet are computed once per point and shared. The key is
+  // the point's values, not Ipopt's new_x: in every solve Ipopt passes new_x false to the first
+  // Jacobian (after the gradient, at a point this NLP has not evaluated under the new parameters)
+  // and new_x true to the g that follows at that same point. SetParameters drops the cache (the
+  // obstacle jets depend on it, and a GP model's online update happens between solves).
   void UsePoint(const Number* z) {
-    if (point_cached_ && std::equal(z, z + n_, cached_point_.begin())) return;
+    if (static_cast<int>(cached_point_.size()) == n_ &&
+        std::equal(z, z + n_, cached_point_.begin()))
+      return;
     cached_point_.assign(z, z + n_);
-    point_cached_ = true;
     steps_ready_ = false;
     std::fill(obstacle_jet_ready_.begin(), obstacle_jet_ready_.end(), 0);
   }
@@ -653,7 +654,7 @@ class MpcNlp final : public MpcNlpBase {
   // under the last step's multipliers (lambda_): with the goal far ahead the position costates
   // are large, and without that curvature (Gauss-Newton) heading changes look almost free to the
   // QP, whose full steps then throw the rudder from bound to bound.
-  OcpQp LinearizedQp() const {
+  OcpQp LinearizedQp() {
     constexpr int kNxAug = kNx + kNu;  // the QP's stage state [Delta x_k; Delta u_{k-1}]
     const int ns = rows_per_stage_;
     const int nsoft = soft_.size();
@@ -661,16 +662,10 @@ class MpcNlp final : public MpcNlpBase {
     OcpQp qp;
     qp.x0 = Eigen::VectorXd::Zero(kNxAug);
     qp.stages.reserve(p_ + 1);
-    // Stage k's obstacle rows read the jets of stages k and k + 1: each is evaluated once.
-    std::vector<Jet2<5>> jets((p_ + 1) * ns);
-    for (int k = 0; k <= p_; ++k) {
-      for (int j = 0; j < config_.obstacle_slots; ++j) {
-        if (!Enabled(j)) continue;
-        for (int b = 0; b < balls_; ++b) jets[k * ns + j * balls_ + b] = HJet(&z_[X(k)], k, j, b);
-      }
-    }
-    StepDerivatives step;
-    const Eigen::Matrix<double, kNx, kNb>& J = step.jacobian;
+    // The step and obstacle jets of the point, from the callbacks' cache: stage k's obstacle rows
+    // read the jets of stages k and k + 1, each evaluated once.
+    UsePoint(z_.data());
+    const std::vector<StepDerivatives>& steps = StepsAtPoint();
     for (int k = 0; k <= p_; ++k) {
       const bool last = k == p_;
       const int nv = last ? 0 : kNu + ns + nsoft;
@@ -697,7 +692,8 @@ class MpcNlp final : public MpcNlpBase {
       }
       if (!last) {
         const double* u = &z_[U(k)];
-        EvaluateStep(x, u, &step);
+        const StepDerivatives& step = steps[k];
+        const Eigen::Matrix<double, kNx, kNb>& J = step.jacobian;
         // Zero multipliers (a cold start) give a zero curvature: nothing to add, no eigen-solve.
         if (AnyNonzero(&lambda_[k * kNx])) {
           const Eigen::Matrix<double, kNb, kNb> curvature =
@@ -735,8 +731,8 @@ class MpcNlp final : public MpcNlpBase {
         for (int j = 0; j < config_.obstacle_slots; ++j) {
           if (!Enabled(j)) continue;
           for (int b = 0; b < balls_; ++b) {
-            const Jet2<5>& next = jets[(k + 1) * ns + j * balls_ + b];
-            const Jet2<5>& now = jets[k * ns + j * balls_ + b];
+            const Jet2<5>& next = ObstacleJetAtPoint(k + 1, j, b);
+            const Jet2<5>& now = ObstacleJetAtPoint(k, j, b);
             Eigen::Matrix<double, 1, kNx> g_next = Eigen::Matrix<double, 1, kNx>::Zero();
             Eigen::Matrix<double, 1, kNx> g_now = Eigen::Matrix<double, 1, kNx>::Zero();
             for (int q : pose_vars_) {
@@ -887,8 +883,7 @@ class MpcNlp final : public MpcNlpBase {
   std::vector<double> sol_, sol_zl_, sol_zu_, sol_lambda_;  // last successful solution
   std::vector<int> sol_slot_ids_;
   // The callbacks' per-point cache (UsePoint).
-  std::vector<double> cached_point_;
-  bool point_cached_ = false;
+  std::vector<double> cached_point_;  // empty: nothing cached
   bool steps_ready_ = false;
   std::vector<StepDerivatives> steps_;
   std::vector<Jet2<5>> obstacle_jets_;  // [stage 0..p][slot][ball]
