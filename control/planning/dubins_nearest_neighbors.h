@@ -12,9 +12,6 @@
 //
 // `T` is a planner's motion pointer with a `state` member (OMPL's RRT* and friends).
 
-#include <ompl/base/State.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/Exception.h>
 
@@ -23,6 +20,8 @@
 #include <cstddef>
 #include <utility>
 #include <vector>
+
+#include "control/planning/dubins_depth_space.h"
 
 namespace auvsim {
 
@@ -145,21 +144,13 @@ class DubinsNearestNeighbors : public ompl::NearestNeighbors<T> {
   }
 
  private:
-  struct Pose {
-    double x, y, z, yaw;
-  };
+  using Pose = DubinsDepthPose;
   struct Item {
     T data;
     Pose pose;
   };
 
-  static Pose PoseOf(const T& data) {
-    const auto* compound = data->state->template as<ompl::base::CompoundState>();
-    const auto* se2 = compound->template as<ompl::base::SE2StateSpace::StateType>(0);
-    return {se2->getX(), se2->getY(),
-            compound->template as<ompl::base::RealVectorStateSpace::StateType>(1)->values[0],
-            se2->getYaw()};
-  }
+  static Pose PoseOf(const T& data) { return DecodeDubinsDepth(data->state); }
 
   double Distance(std::size_t index, const T& data) const {
     return ompl::NearestNeighbors<T>::distFun_(items_[index].data, data);

@@ -15,11 +15,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -27,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/planning/bit_keyed_memo.h"
 #include "control/planning/dubins_depth_space.h"
 #include "control/planning/dubins_nearest_neighbors.h"
 #include "engine/spec/scalar_parse.h"
@@ -80,60 +78,7 @@ void InstallOmplLogging() {
   });
 }
 
-struct Pose {
-  double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
-};
-
-// Remembers a pure function's recent values, keyed by the bits of its N double arguments, in
-// 2^kSlotBits slots (a newer key takes an older one's slot): a hit is what the function returns
-// for those arguments, so a search with it decides exactly what it decides without.
-template <std::size_t N, class Value>
-class BitKeyedMemo {
- public:
-  using Key = std::array<double, N>;
-  template <class Compute>
-  Value Get(const Key& key, const Compute& compute) {
-    Slot& slot = slots_[SlotOf(key)];
-    if (slot.filled && std::memcmp(slot.key.data(), key.data(), sizeof(Key)) == 0)
-      return slot.value;
-    slot = {true, key, compute()};
-    return slot.value;
-  }
-
- private:
-  static constexpr int kSlotBits = 12;
-  struct Slot {
-    bool filled = false;
-    Key key{};
-    Value value{};
-  };
-  static std::size_t SlotOf(const Key& key) {
-    std::uint64_t h = 0;
-    for (const double v : key) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &v, sizeof(bits));
-      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
-    }
-    return static_cast<std::size_t>(h >> (64 - kSlotBits));
-  }
-  std::vector<Slot> slots_ = std::vector<Slot>(std::size_t{1} << kSlotBits);
-};
-
-// States are Dubins (SE(2)) x R (z), components 0 and 1 of a compound state.
-Pose Decode(const ob::State* state) {
-  const auto* compound = state->as<ob::CompoundState>();
-  const auto* se2 = compound->as<ob::SE2StateSpace::StateType>(0);
-  return {se2->getX(), se2->getY(), compound->as<ob::RealVectorStateSpace::StateType>(1)->values[0],
-          se2->getYaw()};
-}
-
-void Encode(const Pose& p, ob::State* state) {
-  auto* compound = state->as<ob::CompoundState>();
-  auto* se2 = compound->as<ob::SE2StateSpace::StateType>(0);
-  se2->setXY(p.x, p.y);
-  se2->setYaw(p.yaw);
-  compound->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = p.z;
-}
+using Pose = DubinsDepthPose;
 
 std::string Vector(const Vec3& v) {
   std::string out = "[";
@@ -170,7 +115,7 @@ class ConservativeMotionValidator : public ob::MotionValidator {
   // is a different motion, but the rewiring and the path shortening ask again), and every
   // shortening step re-checks the whole path.
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const Pose a = Decode(s1), b = Decode(s2);
+    const Pose a = DecodeDubinsDepth(s1), b = DecodeDubinsDepth(s2);
     return checked_.Get({a.x, a.y, a.z, a.yaw, b.x, b.y, b.z, b.yaw},
                         [&] { return Check(s1, s2, nullptr); });
   }
@@ -188,7 +133,7 @@ class ConservativeMotionValidator : public ob::MotionValidator {
     const ob::State* b = s2->as<ob::CompoundState>()->components[0];
     ob::DubinsStateSpace::DubinsPath path = dubins->dubins(a, b);
     const double horizontal = path.length() * radius_;
-    const double z1 = Decode(s1).z, z2 = Decode(s2).z;
+    const double z1 = DecodeDubinsDepth(s1).z, z2 = DecodeDubinsDepth(s2).z;
     const double dz = std::abs(z2 - z1);
     double t_valid = 0.0;
     auto fail = [&] {
@@ -211,7 +156,7 @@ class ConservativeMotionValidator : public ob::MotionValidator {
       dubins->interpolate(a, b, t, first, path, se2);
       state->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0] =
           z1 + t * (z2 - z1);
-      const double c = clearance_(Decode(state));
+      const double c = clearance_(DecodeDubinsDepth(state));
       if (!(c >= margin_ + RoutePlanner::kStepFloor)) {
         valid = false;
         break;
@@ -265,7 +210,7 @@ void FreeEndHeading(const ob::SpaceInformationPtr& si, og::PathGeometric* path) 
   std::vector<double> tail(states.size(), 0.0);  // path length from each state to the end
   for (size_t i = states.size() - 1; i-- > 0;)
     tail[i] = tail[i + 1] + si->distance(states[i], states[i + 1]);
-  const Pose end = Decode(states.back());
+  const Pose end = DecodeDubinsDepth(states.back());
   ob::State* candidate = si->allocState();
   std::vector<std::pair<double, double>> options;  // (connection length, heading)
   for (size_t i = 0; i + 1 < states.size(); ++i) {
@@ -273,7 +218,7 @@ void FreeEndHeading(const ob::SpaceInformationPtr& si, og::PathGeometric* path) 
     for (int k = 0; k < kEndHeadings; ++k) {
       Pose p = end;
       p.yaw = -M_PI + 2.0 * M_PI * k / kEndHeadings;
-      Encode(p, candidate);
+      EncodeDubinsDepth(p, candidate);
       const double length = si->distance(states[i], candidate);
       if (length < tail[i] - 1e-9) options.emplace_back(length, p.yaw);
     }
@@ -281,7 +226,7 @@ void FreeEndHeading(const ob::SpaceInformationPtr& si, og::PathGeometric* path) 
     for (size_t k = 0; k < options.size() && k < kEndChecks; ++k) {
       Pose p = end;
       p.yaw = options[k].second;
-      Encode(p, candidate);
+      EncodeDubinsDepth(p, candidate);
       if (!si->checkMotion(states[i], candidate)) continue;
       for (size_t j = i + 1; j < states.size(); ++j) si->freeState(states[j]);
       states.resize(i + 1);
@@ -315,13 +260,14 @@ class PositionGoal : public ob::GoalSampleableRegion {
     setThreshold(tolerance);
   }
   double distanceGoal(const ob::State* state) const override {
-    const Pose p = Decode(state);
+    const Pose p = DecodeDubinsDepth(state);
     return std::sqrt(std::pow(p.x - goal_.x(), 2) + std::pow(p.y - goal_.y(), 2) +
                      (three_d_ ? std::pow(p.z - goal_.z(), 2) : 0.0));
   }
   void sampleGoal(ob::State* state) const override {
-    Encode({goal_.x(), goal_.y(), three_d_ ? goal_.z() : route_z_, rng_.uniformReal(-M_PI, M_PI)},
-           state);
+    EncodeDubinsDepth(
+        {goal_.x(), goal_.y(), three_d_ ? goal_.z() : route_z_, rng_.uniformReal(-M_PI, M_PI)},
+        state);
   }
   unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned>::max(); }
 
@@ -446,7 +392,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
     });
   };
   si->setStateValidityChecker([pose_clearance, margin](const ob::State* s) {
-    return pose_clearance(Decode(s)) >= margin + kStepFloor;
+    return pose_clearance(DecodeDubinsDepth(s)) >= margin + kStepFloor;
   });
   const double max_slope = three_d_ ? std::tan(spec_.max_climb_angle) : kInf;
   si->setMotionValidator(std::make_shared<ConservativeMotionValidator>(
@@ -455,7 +401,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start_state(space);
-  Encode({start.x(), start.y(), route_z, heading}, start_state.get());
+  EncodeDubinsDepth({start.x(), start.y(), route_z, heading}, start_state.get());
   pdef->addStartState(start_state);
   pdef->setGoal(std::make_shared<PositionGoal>(si, goal, route_z, three_d_, tolerance));
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
@@ -542,7 +488,7 @@ PlanOutcome RoutePlanner::Plan(const Vec3& start, double heading, const Vec3& go
   std::vector<RoutePose> poses;
   poses.reserve(path.getStateCount() + 1);
   for (const ob::State* s : path.getStates()) {
-    const Pose p = Decode(s);
+    const Pose p = DecodeDubinsDepth(s);
     poses.push_back({Vec3(p.x, p.y, p.z), p.yaw});
   }
   // The goal region ends the path within the tolerance: finish at the goal itself when the last
