@@ -52,6 +52,12 @@ void* realloc(void* p, std::size_t size) {
 namespace auvsim {
 namespace {
 
+// A closed loop's QPs and the options its controller solved them with.
+struct RecordedQps {
+  RiccatiIpmOptions options;
+  std::vector<OcpQp> qps;
+};
+
 // Solves as the controller's solver does, keeping a copy of each QP.
 class RecordingIpm final : public RiccatiIpm {
  public:
@@ -71,7 +77,7 @@ class RecordingNlp final : public MpcNlpBase {
  public:
   using Index = Ipopt::Index;
   using Number = Ipopt::Number;
-  RecordingNlp(MpcNlpBase* inner, std::vector<OcpQp>* sink) : inner_(inner), sink_(sink) {}
+  RecordingNlp(MpcNlpBase* inner, RecordedQps* sink) : inner_(inner), sink_(sink) {}
   int StateSize() const override { return inner_->StateSize(); }
   int InputSize() const override { return inner_->InputSize(); }
   void SetParameters(const MpcParameters& p) override { inner_->SetParameters(p); }
@@ -91,7 +97,8 @@ class RecordingNlp final : public MpcNlpBase {
   }
   void ForgetSolution() override { inner_->ForgetSolution(); }
   SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) override {
-    const RecordingIpm recording(qp_solver.options(), sink_);
+    sink_->options = qp_solver.options();
+    const RecordingIpm recording(qp_solver.options(), &sink_->qps);
     return inner_->SqpStep(recording);
   }
   // The SQP path never runs Ipopt on the NLP; these forward for completeness of the TNLP.
@@ -132,25 +139,25 @@ class RecordingNlp final : public MpcNlpBase {
 
  private:
   Ipopt::SmartPtr<MpcNlpBase> inner_;
-  std::vector<OcpQp>* sink_;
+  RecordedQps* sink_;
 };
 
 // The QPs of `seconds` of the world's sqp_rti closed loop.
-std::vector<OcpQp> RecordQps(const std::string& world_file, double seconds) {
+RecordedQps RecordQps(const std::string& world_file, double seconds) {
   const LoadedWorld loaded = LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/" + world_file,
                                            {"controller.mpc.solver=sqp_rti"});
   const World world = CompileWorld(loaded);
-  std::vector<OcpQp> qps;
+  RecordedQps recorded;
   MpcExtension extension;
   extension.make_nlp = [&](const MpcConfig& config) -> MpcNlpBase* {
     MpcNlpBase* nominal = WithNominalModel(world.spec, [&](const auto& model) -> MpcNlpBase* {
       return new MpcNlp<std::decay_t<decltype(model)>>(model, config);
     });
-    return new RecordingNlp(nominal, &qps);
+    return new RecordingNlp(nominal, &recorded);
   };
   Simulation simulation(world, MakeMpcController(world, extension));
   simulation.AdvanceTo(seconds);
-  return qps;
+  return recorded;
 }
 
 struct Case {
@@ -171,8 +178,9 @@ int DynamicInputs(const OcpQpStage& s) {
   return n;
 }
 
-void SolveRecorded(benchmark::State& state, const std::vector<OcpQp>* qps, bool eliminate) {
-  RiccatiIpmOptions options{50, 1e-8};  // the controller's (control/mpc/mpc_solver.cc)
+void SolveRecorded(benchmark::State& state, const RecordedQps* recorded, bool eliminate) {
+  const std::vector<OcpQp>* qps = &recorded->qps;
+  RiccatiIpmOptions options = recorded->options;  // the controller's
   options.eliminate_slacks = eliminate;
   const RiccatiIpm solver(options);
   std::vector<double> solve_us;
@@ -209,7 +217,7 @@ void SolveRecorded(benchmark::State& state, const std::vector<OcpQp>* qps, bool 
 }
 
 void RegisterQpBenchmarks() {
-  static std::vector<std::vector<OcpQp>> recorded;  // outlives the benchmarks
+  static std::vector<RecordedQps> recorded;  // outlives the benchmarks
   recorded.reserve(std::size(kCases));
   for (const Case& c : kCases) {
     recorded.push_back(RecordQps(c.world, c.seconds));
