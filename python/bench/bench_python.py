@@ -112,6 +112,15 @@ class _TimedStepper:
         return batch
 
 
+def _vector_env(n, threads):
+    return auvsim.VectorEnv(n, "avoid-static-c", threads=threads, max_episode_seconds=30.0)
+
+
+def _random_actions(vec, steps):
+    space = vec.action_space
+    return np.random.default_rng(0).uniform(space.low, space.high, size=(steps,) + space.shape)
+
+
 def vector_scaling(n, steps, repeats):
     """VectorEnv(n) on 1 thread and on 2, measured in turns (1, 2, 1, 2, ...) so that a slow
     spell of the machine (other virtual machines on the host) falls on both alike. Returns per
@@ -120,12 +129,9 @@ def vector_scaling(n, steps, repeats):
     ratios of steps per second."""
     vecs, steppers = {}, {}
     for threads in (1, 2):
-        vecs[threads] = vec = auvsim.VectorEnv(n, "avoid-static-c", threads=threads,
-                                               max_episode_seconds=30.0)
+        vecs[threads] = vec = _vector_env(n, threads)
         vec._stepper = steppers[threads] = _TimedStepper(vec._stepper)
-    rng = np.random.default_rng(0)
-    space = vecs[1].action_space
-    actions = rng.uniform(space.low, space.high, size=(steps,) + space.shape)
+    actions = _random_actions(vecs[1], steps)
 
     def once(threads):
         vec, stepper = vecs[threads], steppers[threads]
@@ -142,15 +148,14 @@ def vector_scaling(n, steps, repeats):
         for threads in (1, 2):
             runs[threads].append(once(threads))
     medians = {t: tuple(statistics.median(r[i] for r in runs[t]) for i in range(4)) for t in runs}
-    ratio = statistics.median(b[0] / a[0] for a, b in zip(runs[1], runs[2]))
-    return medians, ratio, [b[0] / a[0] for a, b in zip(runs[1], runs[2])]
+    ratios = [b[0] / a[0] for a, b in zip(runs[1], runs[2])]
+    return medians, statistics.median(ratios), ratios
 
 
 def _one_thread_rate(n, steps, queue):
     """Child process of two_process_ceiling: env steps per second of a 1-thread VectorEnv(n)."""
-    vec = auvsim.VectorEnv(n, "avoid-static-c", threads=1, max_episode_seconds=30.0)
-    actions = np.random.default_rng(0).uniform(vec.action_space.low, vec.action_space.high,
-                                              size=(steps,) + vec.action_space.shape)
+    vec = _vector_env(n, 1)
+    actions = _random_actions(vec, steps)
     vec.reset(seed=0)
     vec.step(actions[0])  # warm
     vec.reset(seed=0)
