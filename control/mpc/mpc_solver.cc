@@ -3,6 +3,7 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTimingStatistics.hpp>
+#include <IpUtils.hpp>
 
 #include <chrono>
 #include <stdexcept>
@@ -65,7 +66,8 @@ MpcSolver::MpcSolver(Ipopt::SmartPtr<MpcNlpBase> nlp, const IpoptSpec& o, MpcSol
     : kind_(kind),
       qp_solver_(RiccatiIpmOptions{50, 1e-8}),
       nlp_(nlp),
-      app_(IpoptApplicationFactory()) {
+      app_(IpoptApplicationFactory()),
+      max_cpu_time_s_(o.max_cpu_time) {
   Ipopt::OptionsList& opt = *app_->Options();
   opt.SetStringValue("sb", "yes");
   opt.SetIntegerValue("print_level", o.print_level);
@@ -73,9 +75,15 @@ MpcSolver::MpcSolver(Ipopt::SmartPtr<MpcNlpBase> nlp, const IpoptSpec& o, MpcSol
   opt.SetNumericValue("tol", o.tol);
   opt.SetNumericValue("acceptable_tol", o.acceptable_tol);
   opt.SetIntegerValue("max_iter", o.max_iter);
-  opt.SetNumericValue("max_cpu_time", o.max_cpu_time);
   opt.SetNumericValue("neg_curv_test_tol", 1e-11);
   opt.SetIntegerValue("mumps_mem_percent", 5);
+  // The MPC's KKT systems are small (a few hundred rows) and already scaled by Ipopt's NLP
+  // scaling: MUMPS' own row/column scaling and its weighted-matching permutation cost a pass per
+  // factorization and bought no iteration; AMD orders the banded stage structure as well as the
+  // automatic choice. Together 12 % of a horizontal solve, 32 % of a 6-DOF one (mpc_bench).
+  opt.SetIntegerValue("mumps_scaling", 0);
+  opt.SetIntegerValue("mumps_permuting_scaling", 0);
+  opt.SetIntegerValue("mumps_pivot_order", 0);
   opt.SetNumericValue("warm_start_bound_push", 1e-6);
   opt.SetNumericValue("warm_start_bound_frac", 1e-6);
   opt.SetNumericValue("warm_start_slack_bound_push", 1e-6);
@@ -114,13 +122,16 @@ SolveOutcome MpcSolver::SolveIpopt(const MpcParameters& parameters, int steps_si
   if (kind_ == MpcSolverKind::kSqpRti) return SolveSqp(out.warm);
   Ipopt::OptionsList& opt = *app_->Options();
   opt.SetStringValue("warm_start_init_point", out.warm ? "yes" : "no");
-  // A warm start sits next to the solution: start the barrier there (mu_init 1e-8) and accept
-  // the first iterate within acceptable_tol; a cold start keeps Ipopt's usual path.
-  opt.SetNumericValue("mu_init", out.warm ? 1e-8 : 1e-1);
+  // A warm start sits next to the solution: start the barrier there and accept the first
+  // iterate within acceptable_tol; a cold start keeps Ipopt's usual path. mu_init 1e-6 matches
+  // the warm start's bound push (1e-6): at 1e-8 the pushed slacks sit far off the central path
+  // and the first steps are cut by the fraction-to-the-boundary rule (one more iteration in
+  // the median 3-D solve; mpc_bench, 1e-8 / 1e-7 / 1e-6 / 1e-5 / 1e-4 compared).
+  opt.SetNumericValue("mu_init", out.warm ? 1e-6 : 1e-1);
   opt.SetIntegerValue("acceptable_iter", out.warm ? 1 : 3);
   const CallbackTimes callbacks_before = nlp_->callback_times();
   const auto start = std::chrono::steady_clock::now();
-  const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(nlp_);
+  const Ipopt::ApplicationReturnStatus status = Optimize();
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.callbacks = nlp_->callback_times() - callbacks_before;
@@ -132,6 +143,32 @@ SolveOutcome MpcSolver::SolveIpopt(const MpcParameters& parameters, int steps_si
            nlp_->LastSolveSucceeded();
   out.inexact = !out.ok && nlp_->LastSolveInexact();
   return out;
+}
+
+Ipopt::ApplicationReturnStatus MpcSolver::Optimize() {
+  // The NLP's sparsity never changes (fixed horizon and obstacle slots): after the first solve,
+  // ReOptimizeTNLP with warm_start_same_structure keeps Ipopt's objects, the KKT matrix's
+  // structure and MUMPS' symbolic factorization instead of rebuilding them on every call.
+  Ipopt::OptionsList& opt = *app_->Options();
+  if (structure_built_) {
+    opt.SetStringValue("warm_start_same_structure", "yes");
+    // Ipopt 3.11 measures max_cpu_time from its IpoptData's construction, which a reused
+    // structure keeps: give this solve its budget on top of the CPU time already spent.
+    const double spent_s = Ipopt::CpuTime() - app_->IpoptDataObject()->cpu_time_start();
+    opt.SetNumericValue("max_cpu_time", spent_s + max_cpu_time_s_);
+    const Ipopt::ApplicationReturnStatus status = app_->ReOptimizeTNLP(nlp_);
+    if (status != Ipopt::Unrecoverable_Exception && status != Ipopt::Internal_Error) {
+      return status;
+    }
+    // Ipopt refused the reuse (its INVALID_WARMSTART checks): rebuild from scratch.
+    structure_built_ = false;
+  }
+  opt.SetStringValue("warm_start_same_structure", "no");
+  opt.SetNumericValue("max_cpu_time", max_cpu_time_s_);
+  const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(nlp_);
+  structure_built_ = status != Ipopt::Unrecoverable_Exception && status != Ipopt::Internal_Error &&
+                     status != Ipopt::Invalid_Option && status != Ipopt::Invalid_Problem_Definition;
+  return status;
 }
 
 SolveOutcome MpcSolver::SolveSqp(bool warm) {

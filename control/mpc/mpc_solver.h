@@ -1,7 +1,8 @@
 #pragma once
 // One IpoptApplication (initialized once) driving one MPC problem, with the warm-start recipe
 // of docs/references.md#ipopt-warm-start: previous primal and multipliers shifted one stage,
-// warm_start_init_point, mu_init 1e-8 and acceptable_iter 1 on warm starts, neg_curv_test_tol.
+// warm_start_init_point, mu_init 1e-6 and acceptable_iter 1 on warm starts, neg_curv_test_tol;
+// after the first solve, Ipopt's objects and MUMPS' symbolic factorization are reused.
 // MUMPS (Ipopt 3.11) is not thread-safe: never run two solves at once in a process.
 
 #include <IpIpoptApplication.hpp>
@@ -44,11 +45,14 @@ class MpcSolver {
   static constexpr double kColdSqpStepTolerance = 1e-6;
   SolveOutcome SolveIpopt(const MpcParameters& parameters, int steps_since_solution);
   SolveOutcome SolveSqp(bool warm);
+  Ipopt::ApplicationReturnStatus Optimize();
 
   MpcSolverKind kind_;
   RiccatiIpm qp_solver_;
   Ipopt::SmartPtr<MpcNlpBase> nlp_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  double max_cpu_time_s_;         // per solve
+  bool structure_built_ = false;  // an OptimizeTNLP built Ipopt's objects for nlp_
 };
 
 }  // namespace auvsim

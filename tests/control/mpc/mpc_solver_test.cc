@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ctime>
 #include <string>
 
 #include "tests/control/mpc/support/straight_run.h"
@@ -61,6 +62,40 @@ TEST(MpcSolver, ReportsAStoppedSolveAsNotConverged) {
   EXPECT_FALSE(out.ok);
   EXPECT_EQ(out.iterations, 1);
   EXPECT_NE(out.status.find("maximum iterations"), std::string::npos) << out.status;
+}
+
+// After its first solve the solver re-solves on Ipopt's kept structure (ReOptimizeTNLP); a
+// cold solve there must give what a fresh solver gives, from the new measurement.
+TEST(MpcSolver, ASolveOnTheKeptStructureMatchesAFreshSolver) {
+  MpcSolver reused = Solver();
+  ASSERT_TRUE(reused.Solve(Parameters(), 1).ok);
+  MpcParameters next = Parameters();
+  next.x0[4] = -0.3;  // the other side of the line
+  const SolveOutcome again = reused.Solve(next, 0);
+  MpcSolver fresh = Solver();
+  const SolveOutcome first = fresh.Solve(next, 0);
+  ASSERT_TRUE(again.ok) << again.status;
+  ASSERT_TRUE(first.ok) << first.status;
+  EXPECT_EQ(again.iterations, first.iterations);
+  EXPECT_TRUE(reused.nlp().SolutionState(0).isApprox(next.x0));
+  for (int k = 0; k < kHorizon; ++k) {
+    EXPECT_LT((reused.nlp().SolutionInput(k) - fresh.nlp().SolutionInput(k)).norm(), 1e-6) << k;
+  }
+}
+
+// Ipopt 3.11 counts max_cpu_time from when its data was built, which the kept structure keeps:
+// each solve must still get its own budget, however much CPU the process spent before.
+TEST(MpcSolver, EachSolveGetsItsOwnCpuBudgetOnTheKeptStructure) {
+  IpoptSpec options;
+  options.max_cpu_time = 0.05;
+  MpcSolver solver = Solver(options);
+  ASSERT_TRUE(solver.Solve(Parameters(), 1).ok);
+  const std::clock_t start = std::clock();
+  volatile double sink = 0.0;
+  while (std::clock() - start < CLOCKS_PER_SEC / 5) sink = sink + 1.0;  // 0.2 s of CPU
+  const SolveOutcome later = solver.Solve(Parameters(), 0);
+  EXPECT_TRUE(later.ok) << later.status;
+  EXPECT_GT(later.iterations, 0);
 }
 
 }  // namespace
