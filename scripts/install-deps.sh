@@ -8,7 +8,7 @@ packages=(
   libosmesa6-dev libassimp-dev libstb-dev zlib1g-dev libyaml-cpp-dev
   libplplot-dev plplot-driver-cairo ffmpeg
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
   slurm-wlm munge chromium libompl-dev libegl-dev libgbm-dev
 )
 

@@ -4,9 +4,10 @@
 usage: scripts/results_table.py [--auvsim build/auvsim] [--out runs/results] [--update-readme]
                                 [--only SUBSTRING] [--reuse]
 
-The table lists, per world: controller, outcome (expectations), tracking error (mean after the
-world's window), min hull clearance, collisions, time to goal, MPC solve times, real-time factor,
-beside the paper's reported numbers where the paper reports one.
+The table lists, per world: controller, the MPC's solver (controller.mpc.solver), outcome
+(expectations), tracking error (mean after the world's window), min hull clearance, collisions,
+time to goal, MPC solve times, real-time factor, beside the paper's reported numbers where the
+paper reports one.
 
 A second table, "MPC vs GP-MPC on the same plant", puts each GP-MPC world beside its nominal-MPC
 counterpart, from the same run directories: tracking error, min clearance, time to goal, median
@@ -34,6 +35,8 @@ import pathlib
 import re
 import subprocess
 import sys
+
+import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BEGIN = "<!-- RESULTS:BEGIN (scripts/results_table.py --update-readme) -->"
@@ -81,13 +84,23 @@ def failures(metrics):
     return f"{int(mpc['failures'])}/{int(mpc['solves'])}" if "solves" in mpc else "–"
 
 
-def row(world_id, metrics, exit_code):
+def mpc_solver(run_dir):
+    """controller.mpc.solver of the run's resolved world, or "–" for a controller without one."""
+    resolved = yaml.safe_load((run_dir / "world.resolved.yaml").read_text())
+    controller = resolved.get("controller", {})
+    if controller.get("kind") not in ("mpc", "gp_mpc"):
+        return "–"
+    return controller.get("mpc", {}).get("solver", "–")
+
+
+def row(world_id, metrics, exit_code, run_dir):
     solve = solve_ms(metrics)
     failed = [k for k, v in metrics.get("expectations", {}).items() if not v["ok"]]
     outcome = "ok" if exit_code == 0 else ("FAILED: " + ", ".join(failed) if failed else f"exit {exit_code}")
     solves = (f"{fmt(solve.get('median'), 1)} / {fmt(solve.get('p95'), 1)} / {fmt(solve.get('max'), 0)}"
               if solve else "–")
-    return (f"| `{world_id}` | {metrics['controller']} | {outcome} | {fmt(tracking_mean(metrics))} "
+    return (f"| `{world_id}` | {metrics['controller']} | {mpc_solver(run_dir)} | {outcome} "
+            f"| {fmt(tracking_mean(metrics))} "
             f"| {fmt(metrics.get('min_clearance_m'))} | {metrics.get('collisions', 0)} "
             f"| {fmt(metrics.get('time_to_goal_s'), 1)} | {solves} | {failures(metrics)} "
             f"| {fmt(metrics.get('real_time_factor'), 0)} | {PAPER.get(world_id, '')} |")
@@ -220,9 +233,10 @@ def main():
     args = parser.parse_args()
 
     lines = [
-        "| world | controller | outcome | tracking error (m) | min clearance (m) | collisions "
-        "| time to goal (s) | solve ms median / p95 / max | MPC failures | real-time factor | paper |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| world | controller | solver | outcome | tracking error (m) | min clearance (m) "
+        "| collisions | time to goal (s) | solve ms median / p95 / max | MPC failures "
+        "| real-time factor | paper |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     world_ids = set()
     runs = {}  # world id -> (metrics, run directory), for the worlds tabulated
@@ -237,13 +251,13 @@ def main():
                                         "--no-render", "--quiet"]).returncode
         metrics_file = out / "metrics.json"
         if not metrics_file.exists():
-            lines.append(f"| `{world_id}` | – | no metrics (exit {exit_code}) | | | | | | | | |")
+            lines.append(f"| `{world_id}` | – | – | no metrics (exit {exit_code}) | | | | | | | | |")
             continue
         metrics = json.loads(metrics_file.read_text())
         if args.reuse:
             exit_code = 0 if all(v["ok"] for v in metrics["expectations"].values()) else 1
         runs[world_id] = (metrics, out)
-        lines.append(row(world_id, metrics, exit_code))
+        lines.append(row(world_id, metrics, exit_code, out))
         print(lines[-1], file=sys.stderr)
 
     table = "\n".join(lines)
