@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -135,8 +136,7 @@ class MpcNlp final : public MpcNlpBase {
 
   SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) override {
     SqpStepOutcome out;
-    const OcpQp qp = LinearizedQp();
-    const QpResult r = qp_solver.Solve(qp);
+    const QpResult r = qp_solver.Solve(LinearizedQp());
     out.qp_iterations = r.iterations;
     out.status = QpStatusName(r.status);
     if (!r.message.empty()) out.status += ": " + r.message;
@@ -636,12 +636,25 @@ class MpcNlp final : public MpcNlpBase {
     return out;
   }
 
-  // The positive semidefinite part of a symmetric matrix (negative eigenvalues dropped), so the
-  // QP stays convex; the stage's cost Hessian is positive semidefinite on its own.
+  // The positive semidefinite part of a symmetric matrix over [x; u] (negative eigenvalues
+  // dropped), so the QP stays convex; the stage's cost Hessian is positive semidefinite on its
+  // own. `m` is zero outside the active variables' rows and columns (StepLagrangianHessian), so
+  // the eigen-solve runs on their block alone (6 of 8 variables in the horizontal model, 9 of 18
+  // in the 6-DOF one): the same part, the zero rows adding zero eigenvalues.
   static Eigen::Matrix<double, kNb, kNb> ConvexPart(const Eigen::Matrix<double, kNb, kNb>& m) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNb, kNb>> eig(m);
+    Eigen::Matrix<double, kNa, kNa> active;
+    for (int a = 0; a < kNa; ++a) {
+      for (int c = 0; c < kNa; ++c) active(a, c) = m(Model::kActive[a], Model::kActive[c]);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNa, kNa>> eig(active);
     const auto& v = eig.eigenvectors();
-    return v * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * v.transpose();
+    const Eigen::Matrix<double, kNa, kNa> part =
+        v * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * v.transpose();
+    Eigen::Matrix<double, kNb, kNb> out = Eigen::Matrix<double, kNb, kNb>::Zero();
+    for (int a = 0; a < kNa; ++a) {
+      for (int c = 0; c < kNa; ++c) out(Model::kActive[a], Model::kActive[c]) = part(a, c);
+    }
+    return out;
   }
 
   // The QP of one SQP step around the starting point z_ (x-bar, u-bar), in the step
@@ -654,14 +667,22 @@ class MpcNlp final : public MpcNlpBase {
   // under the last step's multipliers (lambda_): with the goal far ahead the position costates
   // are large, and without that curvature (Gauss-Newton) heading changes look almost free to the
   // QP, whose full steps then throw the rudder from bound to bound.
-  OcpQp LinearizedQp() {
+  // The QP is linearized_qp_, filled in place: its blocks keep their storage from one control
+  // period to the next (the sizes repeat).
+  const OcpQp& LinearizedQp() {
     constexpr int kNxAug = kNx + kNu;  // the QP's stage state [Delta x_k; Delta u_{k-1}]
     const int ns = rows_per_stage_;
     const int nsoft = soft_.size();
     const double decay = 1.0 - config_.cbf_gamma;
-    OcpQp qp;
-    qp.x0 = Eigen::VectorXd::Zero(kNxAug);
-    qp.stages.reserve(p_ + 1);
+    OcpQp& qp = linearized_qp_;
+    qp.x0.setZero(kNxAug);
+    qp.stages.resize(p_ + 1);
+    int bound_rows = 0;  // the finite state bounds' rows (stages 1..p)
+    for (int i = 0; i < kNx; ++i) {
+      bound_rows += std::isfinite(StateLower(i)) + std::isfinite(StateUpper(i));
+    }
+    int enabled = 0;
+    for (int j = 0; j < config_.obstacle_slots; ++j) enabled += Enabled(j);
     // The step and obstacle jets of the point, from the callbacks' cache: stage k's obstacle rows
     // read the jets of stages k and k + 1, each evaluated once.
     UsePoint(z_.data());
@@ -669,8 +690,10 @@ class MpcNlp final : public MpcNlpBase {
     for (int k = 0; k <= p_; ++k) {
       const bool last = k == p_;
       const int nv = last ? 0 : kNu + ns + nsoft;
-      const int max_rows = 2 * kNx + (last ? 0 : 2 * kNu + 2 * ns + 2 * nsoft);
-      OcpQpStage st = OcpQpStage::Zero(kNxAug, nv, max_rows, last);
+      const int rows =
+          (k > 0 ? bound_rows : 0) + (last ? 0 : 2 * kNu + ns + enabled * balls_ + 2 * nsoft);
+      OcpQpStage& st = qp.stages[k];
+      st.SetZero(kNxAug, nv, rows, last);
       const double* x = &z_[X(k)];
       int row = 0;
       if (k > 0) {
@@ -749,10 +772,7 @@ class MpcNlp final : public MpcNlpBase {
         }
         AddSoftRows(k, J, &st, &row);
       }
-      st.C.conservativeResize(row, Eigen::NoChange);
-      st.D.conservativeResize(row, Eigen::NoChange);
-      st.d.conservativeResize(row);
-      qp.stages.push_back(std::move(st));
+      if (row != rows) throw std::logic_error("LinearizedQp: stage rows miscounted");
     }
     return qp;
   }
@@ -882,6 +902,7 @@ class MpcNlp final : public MpcNlpBase {
   std::vector<double> z_, zl_, zu_, lambda_;                // next starting point
   std::vector<double> sol_, sol_zl_, sol_zu_, sol_lambda_;  // last successful solution
   std::vector<int> sol_slot_ids_;
+  OcpQp linearized_qp_;  // the last SQP step's QP (LinearizedQp)
   // The callbacks' per-point cache (UsePoint).
   std::vector<double> cached_point_;  // empty: nothing cached
   bool steps_ready_ = false;

@@ -7,20 +7,23 @@ namespace auvsim {
 
 OcpQpStage OcpQpStage::Zero(int nx, int nu, int rows, bool last) {
   OcpQpStage s;
-  if (!last) {
-    s.A = Eigen::MatrixXd::Zero(nx, nx);
-    s.B = Eigen::MatrixXd::Zero(nx, nu);
-    s.b = Eigen::VectorXd::Zero(nx);
-  }
-  s.Q = Eigen::MatrixXd::Zero(nx, nx);
-  s.S = Eigen::MatrixXd::Zero(nu, nx);
-  s.R = Eigen::MatrixXd::Zero(nu, nu);
-  s.q = Eigen::VectorXd::Zero(nx);
-  s.r = Eigen::VectorXd::Zero(nu);
-  s.C = Eigen::MatrixXd::Zero(rows, nx);
-  s.D = Eigen::MatrixXd::Zero(rows, nu);
-  s.d = Eigen::VectorXd::Zero(rows);
+  s.SetZero(nx, nu, rows, last);
   return s;
+}
+
+void OcpQpStage::SetZero(int nx, int nu, int rows, bool last) {
+  const int dynamics = last ? 0 : nx;
+  A.setZero(dynamics, dynamics);
+  B.setZero(dynamics, last ? 0 : nu);
+  b.setZero(dynamics);
+  Q.setZero(nx, nx);
+  S.setZero(nu, nx);
+  R.setZero(nu, nu);
+  q.setZero(nx);
+  r.setZero(nu);
+  C.setZero(rows, nx);
+  D.setZero(rows, nu);
+  d.setZero(rows);
 }
 
 double KktResiduals::Max() const {

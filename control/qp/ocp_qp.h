@@ -30,6 +30,8 @@ struct OcpQpStage {
   int rows() const { return static_cast<int>(d.size()); }
   // Zero-filled stage of the given sizes; `last` leaves out the dynamics.
   static OcpQpStage Zero(int nx, int nu, int rows, bool last);
+  // This stage zero-filled at the given sizes, in place: no allocation when they are its own.
+  void SetZero(int nx, int nu, int rows, bool last);
 };
 
 struct OcpQp {
