@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace auvsim {
@@ -28,43 +31,92 @@ struct EliminatedSlack {
   double rest = 0.0, hessian = 0.0, gradient = 0.0;  // of the current Newton system
 };
 
+// Which inputs of a stage the Riccati recursion keeps and which slack inputs it eliminates
+// (FindSlacks), decided before the stage's block sizes, and so the kernels, are chosen.
+struct StageInputs {
+  std::vector<int> kept;
+  std::vector<EliminatedSlack> slacks;
+  std::vector<std::pair<int, double>> slack_rows;  // (row, coefficient) of rows of one slack
+};
+
+// l * r, coefficient by coefficient (unrolled or with compile-time loop bounds) when both
+// operands' sizes are known at compile time: Eigen's general products would otherwise take its
+// blocked GEMM/GEMV kernels, whose set-up costs more than an 8 x 8 product itself. Eigen's
+// products (sparse, or run-time sizes) otherwise.
+template <class L, class R>
+auto Times(const L& l, const R& r) {
+  if constexpr (std::is_base_of_v<Eigen::DenseBase<L>, L> &&
+                std::is_base_of_v<Eigen::DenseBase<R>, R> &&
+                L::RowsAtCompileTime != Eigen::Dynamic && L::ColsAtCompileTime != Eigen::Dynamic &&
+                R::ColsAtCompileTime != Eigen::Dynamic) {
+    return l.lazyProduct(r);
+  } else {
+    return l * r;
+  }
+}
+
 // Per-stage data of one interior-point iteration: the factorization of the Newton system's
 // Riccati recursion (fixed for predictor and corrector) and the vectors of one solve with it.
 // The intermediates live here too, so that their storage is reused across iterations instead of
 // allocated per stage and iteration (assigned with noalias(): evaluated in place, the arithmetic
-// of the local they replace).
+// of the local they replace). NX and NU are the state and kept-input sizes when known at compile
+// time (kFixedRiccatiSizes), Eigen::Dynamic otherwise; the rows and the full inputs (with the
+// eliminated slacks) are sized at run time either way.
+template <int NX, int NU>
 struct StageWork {
-  Eigen::MatrixXd P;    // value-function Hessian at this stage
-  Eigen::MatrixXd Hux;  // S~ + B' P_{k+1} A
-  Eigen::MatrixXd K;    // feedback -Huu^-1 Hux
-  Eigen::LLT<Eigen::MatrixXd> Huu;
-  Eigen::VectorXd p, kk;              // value-function gradient, feedforward
-  Eigen::VectorXd qt, rt;             // reweighted gradients of the Newton QP
-  Eigen::VectorXd rd_x, rd_u;         // Lagrangian gradient without the dynamics multipliers
-  Eigen::VectorXd defect;             // A x + B u + b - x_next
-  Eigen::VectorXd ri;                 // C x + D u - t - d
-  Eigen::VectorXd t, lambda, weight;  // inequality slacks, multipliers, lambda / t
-  Eigen::VectorXd dx, du, dt, dlambda, pi;
+  static constexpr bool kFixed = NX != Eigen::Dynamic;
+  using MatrixXX = Eigen::Matrix<double, NX, NX>;
+  using MatrixUX = Eigen::Matrix<double, NU, NX>;
+  using MatrixUU = Eigen::Matrix<double, NU, NU>;
+  using VectorX = Eigen::Matrix<double, NX, 1>;
+  using VectorU = Eigen::Matrix<double, NU, 1>;
+  // The dynamics. Sparse at run-time sizes and at the larger fixed ones: the MPC's carry
+  // identity and zero blocks (the previous input in the state), and the products of the 13- and
+  // 18-state ones cost more dense, even unrolled, than through the sparse kernels (qp_bench on
+  // the 3-D and 6-DOF QPs); dense at 8 states, where the unrolled products win (the horizontal).
+  static constexpr bool kDenseDynamics = kFixed && NX <= 8;
+  using StateDynamics = std::conditional_t<kDenseDynamics, MatrixXX, Eigen::SparseMatrix<double>>;
+  using InputDynamics =
+      std::conditional_t<kFixed, Eigen::Matrix<double, NX, NU>, Eigen::SparseMatrix<double>>;
+  using Rows = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+  MatrixXX P;    // value-function Hessian at this stage
+  MatrixUX Hux;  // S~ + B' P_{k+1} A
+  MatrixUX K;    // feedback -Huu^-1 Hux
+  Eigen::LLT<MatrixUU> Huu;
+  VectorX p;   // value-function gradient
+  VectorU kk;  // feedforward
+  VectorX qt;  // reweighted gradients of the Newton QP
+  VectorU rt;
+  VectorX rd_x;               // Lagrangian gradient without the dynamics multipliers
+  Eigen::VectorXd rd_u;       //   (every input)
+  VectorX defect;             // A x + B u + b - x_next
+  Eigen::VectorXd ri;         // C x + D u - t - d
+  Eigen::VectorXd t, weight;  // inequality slacks, multipliers / slacks
+  VectorX dx, pi;
+  Eigen::VectorXd du, dt, dlambda;
   Eigen::VectorXd dt_aff, dlambda_aff;
-  // Intermediates of Factorize (Q + C' W C, B' P_{k+1}, P_{k+1} A, Huu before factorizing) and
-  // of Direction (the complementarity target, its condensed gradient term, the next stage's
-  // value-function gradient at the defect).
-  Eigen::MatrixXd qt_hessian, bp, pa, huu;
-  Eigen::VectorXd rc, v, g;
-  // The stage's inequality rows and dynamics, sparse (copied once per solve): most rows are
-  // bounds with one entry, and the MPC's dynamics carry identity and zero blocks (the previous
-  // input in the state); their products were most of an iteration's work when done dense.
-  Eigen::SparseMatrix<double, Eigen::RowMajor> C, D;
-  Eigen::SparseMatrix<double> A, B;
-  // The recursion's inputs: the columns kept (all but the eliminated slacks), their blocks of
-  // B, S, R and D, the rows' weights after the elimination and the kept part of du.
-  std::vector<int> kept;
-  std::vector<EliminatedSlack> slacks;
-  std::vector<std::pair<int, double>> slack_rows;  // (row, coefficient) of rows of one slack
-  Eigen::SparseMatrix<double> B_kept;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> D_kept;
-  Eigen::MatrixXd S_kept, R_kept;
-  Eigen::VectorXd reduced_weight, du_kept;
+  // Intermediates of Residuals (R u + S x over the kept inputs), of Factorize (Q + C' W C,
+  // P_{k+1} A, B' P_{k+1}, Huu before factorizing), of Direction (the complementarity target,
+  // its condensed gradient term, the next stage's value-function gradient at the defect) and of
+  // Kkt (A' pi_{k+1}).
+  VectorU cost_u;
+  MatrixXX qt_hessian, pa;
+  MatrixUX bp;
+  MatrixUU huu;
+  Eigen::VectorXd rc, v;
+  VectorX g, a_pi;
+  // The stage's data in the recursion's shapes (copied once per solve): the inequality rows
+  // sparse (most are bounds with one entry), the dynamics, the state cost, and the kept inputs'
+  // blocks of B, S, R and D; the rows' weights after the elimination, the kept part of u and du.
+  Rows C, D, D_kept;
+  StateDynamics A;
+  InputDynamics B_kept;
+  MatrixXX Q;
+  MatrixUX S_kept;
+  MatrixUU R_kept;
+  Eigen::VectorXd reduced_weight;
+  VectorU u_kept, du_kept;
 };
 
 double StepToBoundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
@@ -109,7 +161,7 @@ bool IsSlackColumn(const OcpQpStage& s, int j) {
 
 // Which inputs of stage s are eliminated (slack columns whose rows no other eliminated slack
 // touches and at most one of which involves other variables) and which are kept.
-void FindSlacks(const OcpQpStage& s, bool eliminate, StageWork* z, std::vector<int>* row_owner) {
+void FindSlacks(const OcpQpStage& s, bool eliminate, StageInputs* z, std::vector<int>* row_owner) {
   z->kept.clear();
   z->slacks.clear();
   z->slack_rows.clear();
@@ -150,76 +202,108 @@ void FindSlacks(const OcpQpStage& s, bool eliminate, StageWork* z, std::vector<i
   }
 }
 
+// The stage storage of every kernel size: the run-time sized one and one per
+// kFixedRiccatiSizes entry.
+template <class Indices>
+struct StageStorage;
+template <std::size_t... I>
+struct StageStorage<std::index_sequence<I...>> {
+  using type = std::tuple<
+      std::vector<StageWork<Eigen::Dynamic, Eigen::Dynamic>>,
+      std::vector<StageWork<kFixedRiccatiSizes[I].states, kFixedRiccatiSizes[I].inputs>>...>;
+};
+
 }  // namespace
 
 // Everything a solve writes, sized by the QP and reused by the next (Eigen reallocates a
 // vector or matrix only when its size changes).
 struct RiccatiIpmWorkspace {
-  std::vector<StageWork> stages;
+  std::vector<StageInputs> inputs;
+  StageStorage<std::make_index_sequence<kFixedRiccatiSizes.size()>>::type stages;
   OcpQpIterate iterate;
   std::vector<int> row_owner;
 };
 
 namespace {
 
+template <int NX, int NU>
 class Iteration {
  public:
-  Iteration(const OcpQp& qp, bool eliminate_slacks, RiccatiIpmWorkspace* workspace)
-      : qp_(qp), w_(workspace->iterate), n_(qp.horizon()), work_(workspace->stages) {
+  using Work = StageWork<NX, NU>;
+  using VectorX = typename Work::VectorX;
+  using VectorU = typename Work::VectorU;
+  static constexpr bool kFixed = Work::kFixed;
+
+  Iteration(const OcpQp& qp, RiccatiIpmWorkspace* workspace)
+      : qp_(qp),
+        w_(workspace->iterate),
+        n_(qp.horizon()),
+        inputs_(workspace->inputs),
+        work_(std::get<std::vector<Work>>(workspace->stages)) {
     work_.resize(n_ + 1);
     for (int k = 0; k <= n_; ++k) {
       const OcpQpStage& s = qp_.stages[k];
-      StageWork& z = work_[k];
+      const StageInputs& in = inputs_[k];
+      Work& z = work_[k];
       const int rows = s.rows();
       rows_ += rows;
       AssignNonzeros(s.C, nullptr, &z.C);
       AssignNonzeros(s.D, nullptr, &z.D);
-      FindSlacks(s, eliminate_slacks, &z, &workspace->row_owner);
-      AssignNonzeros(s.D, &z.kept, &z.D_kept);
+      AssignNonzeros(s.D, &in.kept, &z.D_kept);
+      z.Q = s.Q;
       if (k < n_) {
-        AssignNonzeros(s.A, nullptr, &z.A);
-        AssignNonzeros(s.B, nullptr, &z.B);
-        AssignNonzeros(s.B, &z.kept, &z.B_kept);
-        const int kept = static_cast<int>(z.kept.size());
+        const int kept = static_cast<int>(in.kept.size());
+        if constexpr (Work::kDenseDynamics) {
+          z.A = s.A;
+        } else {
+          AssignNonzeros(s.A, nullptr, &z.A);
+        }
+        if constexpr (kFixed) {
+          for (int i = 0; i < kept; ++i) z.B_kept.col(i) = s.B.col(in.kept[i]);
+        } else {
+          AssignNonzeros(s.B, &in.kept, &z.B_kept);
+        }
         z.S_kept.resize(kept, s.nx());
         z.R_kept.resize(kept, kept);
         for (int i = 0; i < kept; ++i) {
-          z.S_kept.row(i) = s.S.row(z.kept[i]);
-          for (int j = 0; j < kept; ++j) z.R_kept(i, j) = s.R(z.kept[i], z.kept[j]);
+          z.S_kept.row(i) = s.S.row(in.kept[i]);
+          for (int j = 0; j < kept; ++j) z.R_kept(i, j) = s.R(in.kept[i], in.kept[j]);
         }
+        z.u_kept.resize(kept);
       }
       z.dt_aff.setZero(rows);
       z.dlambda_aff.setZero(rows);
     }
   }
   int rows() const { return rows_; }
-  int eliminated_slacks() const {
-    int n = 0;
-    for (const StageWork& z : work_) n += static_cast<int>(z.slacks.size());
-    return n;
-  }
 
   // Residuals of the current iterate (without the dynamics multipliers) and the duality measure.
+  // The eliminated slacks' columns of B and S and their cost coupling are zero (IsSlackColumn):
+  // their terms are left out.
   double Residuals() {
     double complementarity = 0.0;
     for (int k = 0; k <= n_; ++k) {
       const OcpQpStage& s = qp_.stages[k];
-      StageWork& z = work_[k];
-      const Eigen::VectorXd& x = w_.x[k];
+      const StageInputs& in = inputs_[k];
+      Work& z = work_[k];
+      const auto x = Fixed(w_.x[k]);
       const Eigen::VectorXd& u = w_.u[k];
       const Eigen::VectorXd& lambda = w_.lambda[k];
       z.rd_x = s.q;
-      z.rd_x.noalias() += s.Q * x;
-      z.rd_x.noalias() += s.S.transpose() * u;
+      z.rd_x.noalias() += Times(z.Q, x);
       z.rd_x.noalias() -= z.C.transpose() * lambda;
       z.rd_u = s.r;
-      z.rd_u.noalias() += s.R * u;
-      z.rd_u.noalias() += s.S * x;
       z.rd_u.noalias() -= z.D.transpose() * lambda;
       if (k < n_) {
+        for (int i = 0; i < z.u_kept.size(); ++i) z.u_kept[i] = u[in.kept[i]];
+        z.rd_x.noalias() += Times(z.S_kept.transpose(), z.u_kept);
+        z.cost_u.noalias() = Times(z.R_kept, z.u_kept);
+        z.cost_u.noalias() += Times(z.S_kept, x);
+        for (int i = 0; i < z.cost_u.size(); ++i) z.rd_u[in.kept[i]] += z.cost_u[i];
+        for (const EliminatedSlack& e : in.slacks) z.rd_u[e.column] += e.curvature * u[e.column];
         z.defect = s.b - w_.x[k + 1];
-        z.defect.noalias() += z.A * x;
-        z.defect.noalias() += z.B * u;
+        z.defect.noalias() += Times(z.A, x);
+        z.defect.noalias() += Times(z.B_kept, z.u_kept);
       }
       z.ri = -z.t - s.d;
       z.ri.noalias() += z.C * x;
@@ -232,25 +316,30 @@ class Iteration {
   // The termination measures of ComputeKktResiduals, from the residuals Residuals() just
   // computed (the same quantities, without evaluating the stage products a second time).
   // x_0 equals qp.x0 at every iterate (the directions never move it).
-  KktResiduals Kkt() const {
+  KktResiduals Kkt() {
     KktResiduals out;
     for (int k = 0; k <= n_; ++k) {
-      const StageWork& z = work_[k];
+      const StageInputs& in = inputs_[k];
+      Work& z = work_[k];
+      if (k < n_) z.a_pi.noalias() = Times(z.A.transpose(), Fixed(w_.pi[k + 1]));
       if (k > 0) {
         double worst = 0.0;
         for (int i = 0; i < z.rd_x.size(); ++i) {
           double gx = z.rd_x[i] - w_.pi[k][i];
-          if (k < n_) gx += z.A.col(i).dot(w_.pi[k + 1]);
+          if (k < n_) gx += z.a_pi[i];
           worst = std::max(worst, std::abs(gx));
         }
         out.stationarity = std::max(out.stationarity, worst);
       }
       if (k < n_) {
-        for (int i = 0; i < z.rd_u.size(); ++i) {
-          const double gu = z.rd_u[i] + z.B.col(i).dot(w_.pi[k + 1]);
+        for (int i = 0; i < static_cast<int>(in.kept.size()); ++i) {
+          const double gu = z.rd_u[in.kept[i]] + z.B_kept.col(i).dot(Fixed(w_.pi[k + 1]));
           out.stationarity = std::max(out.stationarity, std::abs(gu));
         }
-        out.dynamics = std::max(out.dynamics, z.defect.lpNorm<Eigen::Infinity>());
+        for (const EliminatedSlack& e : in.slacks) {
+          out.stationarity = std::max(out.stationarity, std::abs(z.rd_u[e.column]));
+        }
+        out.dynamics = std::max(out.dynamics, z.defect.template lpNorm<Eigen::Infinity>());
       }
       for (int i = 0; i < z.ri.size(); ++i) {
         const double g = z.ri[i] + z.t[i];  // C x + D u - d
@@ -263,12 +352,12 @@ class Iteration {
   }
 
   // The rows' weights once the slacks are eliminated (and each slack's Newton Hessian).
-  static void ReduceWeights(StageWork& z) {
+  static void ReduceWeights(Work& z, StageInputs& in) {
     z.reduced_weight = z.weight;
-    for (EliminatedSlack& e : z.slacks) {
+    for (EliminatedSlack& e : in.slacks) {
       e.rest = e.curvature;
       for (int r = e.first_row; r < e.end_row; ++r) {
-        const auto [row, c] = z.slack_rows[r];
+        const auto [row, c] = in.slack_rows[r];
         e.rest += z.weight[row] * c * c;
         z.reduced_weight[row] = 0.0;
       }
@@ -283,8 +372,8 @@ class Iteration {
   // Adds the inequality rows' barrier terms C' W C to qt_hessian and, with `inputs`, D' W C to
   // Hux and D' W D to huu (the kept inputs' columns of D; W the reduced weights): a row's outer
   // products over its nonzeros only.
-  static void AddWeightedRows(StageWork& z, bool inputs) {
-    using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
+  static void AddWeightedRows(Work& z, bool inputs) {
+    using Row = typename Work::Rows::InnerIterator;
     for (int i = 0; i < z.reduced_weight.size(); ++i) {
       const double w = z.reduced_weight[i];
       if (w == 0.0) continue;
@@ -304,15 +393,14 @@ class Iteration {
   // Returns the first stage whose reduced Hessian is not positive definite, or -1.
   int Factorize(bool with_barrier) {
     for (int k = n_; k >= 0; --k) {
-      const OcpQpStage& s = qp_.stages[k];
-      StageWork& z = work_[k];
+      Work& z = work_[k];
       if (with_barrier) {
         z.weight = w_.lambda[k].cwiseQuotient(z.t);
       } else {
-        z.weight.setZero(s.rows());
+        z.weight.setZero(qp_.stages[k].rows());
       }
-      ReduceWeights(z);
-      z.qt_hessian = s.Q;
+      ReduceWeights(z, inputs_[k]);
+      z.qt_hessian = z.Q;
       if (k < n_) {
         z.Hux = z.S_kept;
         z.huu = z.R_kept;
@@ -322,10 +410,10 @@ class Iteration {
         z.P = z.qt_hessian;
         continue;
       }
-      const Eigen::MatrixXd& pn = work_[k + 1].P;
-      z.bp.noalias() = z.B_kept.transpose() * pn;
-      z.Hux.noalias() += z.bp * z.A;
-      z.huu.noalias() += z.bp * z.B_kept;
+      const typename Work::MatrixXX& pn = work_[k + 1].P;
+      z.bp.noalias() = Times(z.B_kept.transpose(), pn);
+      z.Hux.noalias() += Times(z.bp, z.A);
+      z.huu.noalias() += Times(z.bp, z.B_kept);
       z.Huu.compute(z.huu);
       // Near convergence the barrier weights span many orders of magnitude and the recursion's
       // Schur complements lose their last digits: a reduced Hessian that should be positive
@@ -342,9 +430,9 @@ class Iteration {
       z.Huu.solveInPlace(z.K);
       z.K = -z.K;
       if (k == 0) continue;  // x_0 is fixed: its value function is never needed
-      z.pa.noalias() = pn * z.A;
+      z.pa.noalias() = Times(pn, z.A);
       z.P = z.qt_hessian;
-      z.P.noalias() += z.A.transpose() * z.pa;
+      z.P.noalias() += Times(z.A.transpose(), z.pa);
       z.P.noalias() += z.Hux.transpose().lazyProduct(z.K);
       for (int i = 0; i < z.P.rows(); ++i) {
         for (int j = 0; j < i; ++j) z.P(i, j) = z.P(j, i) = 0.5 * (z.P(i, j) + z.P(j, i));
@@ -358,14 +446,15 @@ class Iteration {
   // forward one). Fills dx, du, dt, dlambda, pi.
   void Direction(double sigma_mu, bool corrector) {
     for (int k = n_; k >= 0; --k) {
-      StageWork& z = work_[k];
+      Work& z = work_[k];
+      StageInputs& in = inputs_[k];
       z.rc = w_.lambda[k].cwiseProduct(z.t).array() - sigma_mu;
       if (corrector) z.rc += z.dt_aff.cwiseProduct(z.dlambda_aff);
       z.v = (z.rc + w_.lambda[k].cwiseProduct(z.ri)).cwiseQuotient(z.t);
-      for (EliminatedSlack& e : z.slacks) {
+      for (EliminatedSlack& e : in.slacks) {
         e.gradient = z.rd_u[e.column];
         for (int r = e.first_row; r < e.end_row; ++r) {
-          e.gradient += z.slack_rows[r].second * z.v[z.slack_rows[r].first];
+          e.gradient += in.slack_rows[r].second * z.v[in.slack_rows[r].first];
         }
         if (e.shared_row < 0) continue;
         double& v = z.v[e.shared_row];
@@ -374,39 +463,39 @@ class Iteration {
       }
       z.qt = z.rd_x;
       z.qt.noalias() += z.C.transpose() * z.v;
-      z.rt.resize(z.kept.size());  // (an Eigen view indexed by `kept` would copy it)
-      for (int i = 0; i < z.rt.size(); ++i) z.rt[i] = z.rd_u[z.kept[i]];
-      z.rt.noalias() += z.D_kept.transpose() * z.v;
       if (k == n_) {
         z.p = z.qt;
         continue;
       }
-      const StageWork& next = work_[k + 1];
+      z.rt.resize(in.kept.size());  // (an Eigen view indexed by `kept` would copy it)
+      for (int i = 0; i < z.rt.size(); ++i) z.rt[i] = z.rd_u[in.kept[i]];
+      z.rt.noalias() += z.D_kept.transpose() * z.v;
+      const Work& next = work_[k + 1];
       z.g = next.p;
-      z.g.noalias() += next.P * z.defect;
+      z.g.noalias() += Times(next.P, z.defect);
       z.kk = z.rt;
-      z.kk.noalias() += z.B_kept.transpose() * z.g;
+      z.kk.noalias() += Times(z.B_kept.transpose(), z.g);
       z.Huu.solveInPlace(z.kk);
       z.kk = -z.kk;
       if (k > 0) {
         z.p = z.qt;
-        z.p.noalias() += z.A.transpose() * z.g;
-        z.p.noalias() += z.Hux.transpose() * z.kk;
+        z.p.noalias() += Times(z.A.transpose(), z.g);
+        z.p.noalias() += Times(z.Hux.transpose(), z.kk);
       }
     }
     work_[0].dx.setZero(qp_.x0.size());
     for (int k = 0; k <= n_; ++k) {
-      StageWork& z = work_[k];
+      Work& z = work_[k];
       if (k < n_) {
         z.du_kept = z.kk;
-        z.du_kept.noalias() += z.K * z.dx;
-        StageWork& next = work_[k + 1];
+        z.du_kept.noalias() += Times(z.K, z.dx);
+        Work& next = work_[k + 1];
         next.dx = z.defect;
-        next.dx.noalias() += z.A * z.dx;
-        next.dx.noalias() += z.B_kept * z.du_kept;
+        next.dx.noalias() += Times(z.A, z.dx);
+        next.dx.noalias() += Times(z.B_kept, z.du_kept);
         next.pi = next.p;
-        next.pi.noalias() += next.P * next.dx;
-        RecoverSlacks(z);
+        next.pi.noalias() += Times(next.P, next.dx);
+        RecoverSlacks(z, inputs_[k]);
       } else {
         z.du.resize(0);
       }
@@ -418,11 +507,11 @@ class Iteration {
   }
 
   // The full du: the kept inputs' part, and each eliminated slack's from its Newton equation.
-  static void RecoverSlacks(StageWork& z) {
-    using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
+  static void RecoverSlacks(Work& z, const StageInputs& in) {
+    using Row = typename Work::Rows::InnerIterator;
     z.du.resize(z.rd_u.size());
-    for (int i = 0; i < static_cast<int>(z.kept.size()); ++i) z.du[z.kept[i]] = z.du_kept[i];
-    for (const EliminatedSlack& e : z.slacks) {
+    for (int i = 0; i < static_cast<int>(in.kept.size()); ++i) z.du[in.kept[i]] = z.du_kept[i];
+    for (const EliminatedSlack& e : in.slacks) {
       double coupling = 0.0;  // w_m c (C_m dx + D_m du)
       if (e.shared_row >= 0) {
         double row = 0.0;
@@ -435,7 +524,7 @@ class Iteration {
   }
 
   bool DirectionFinite() const {
-    for (const StageWork& z : work_) {
+    for (const Work& z : work_) {
       if (!z.dx.allFinite() || !z.du.allFinite() || !z.dt.allFinite() || !z.dlambda.allFinite()) {
         return false;
       }
@@ -456,14 +545,14 @@ class Iteration {
     if (rows_ == 0) return 0.0;
     double c = 0.0;
     for (int k = 0; k <= n_; ++k) {
-      const StageWork& z = work_[k];
+      const Work& z = work_[k];
       c += (z.t + alpha * z.dt).dot(w_.lambda[k] + alpha * z.dlambda);
     }
     return c / rows_;
   }
 
   void KeepAffine() {
-    for (StageWork& z : work_) {
+    for (Work& z : work_) {
       z.dt_aff = z.dt;
       z.dlambda_aff = z.dlambda;
     }
@@ -471,7 +560,7 @@ class Iteration {
 
   void Step(double alpha) {
     for (int k = 0; k <= n_; ++k) {
-      StageWork& z = work_[k];
+      Work& z = work_[k];
       w_.x[k] += alpha * z.dx;
       if (k < n_) w_.u[k] += alpha * z.du;
       if (k > 0) w_.pi[k] = z.pi;
@@ -483,7 +572,7 @@ class Iteration {
   // Slacks at the start's row values (at least one), multipliers at mu0 / slack.
   void InitSlacks(double mu0) {
     for (int k = 0; k <= n_; ++k) {
-      StageWork& z = work_[k];
+      Work& z = work_[k];
       z.t = -qp_.stages[k].d;
       z.t.noalias() += z.C * w_.x[k];
       z.t.noalias() += z.D * w_.u[k];
@@ -501,11 +590,21 @@ class Iteration {
   }
 
  private:
+  // A state vector of the iterate as a VectorX (of compile-time size when NX is one).
+  static Eigen::Map<const VectorX> Fixed(const Eigen::VectorXd& v) {
+    if constexpr (kFixed) {
+      return Eigen::Map<const VectorX>(v.data());
+    } else {
+      return Eigen::Map<const VectorX>(v.data(), v.size());
+    }
+  }
+
   const OcpQp& qp_;
   OcpQpIterate& w_;
   int n_;
   int rows_ = 0;
-  std::vector<StageWork>& work_;
+  std::vector<StageInputs>& inputs_;
+  std::vector<Work>& work_;
 };
 
 double DataScale(const OcpQp& qp) {
@@ -543,6 +642,7 @@ void ColdStart(const OcpQp& qp, OcpQpIterate* w) {
 
 // The interior-point iterations from the cold start in `it`'s iterate (left at the last finite
 // iterate); sets the status, iterations, residuals and message (not those of kMaxIterations).
+template <class Iteration>
 void Iterate(const OcpQp& qp, const RiccatiIpmOptions& options, Iteration& it, QpResult& result) {
   // Convexity is decided on the cost alone: the barrier weights of the inequality rows add a
   // positive definite term that can hide a concave cost from the iterations' factorizations.
@@ -605,6 +705,44 @@ void Iterate(const OcpQp& qp, const RiccatiIpmOptions& options, Iteration& it, Q
   }
 }
 
+// Which slacks each stage eliminates; returns how many inputs every dynamics stage keeps, or -1
+// when the stages keep different numbers.
+int FindAllSlacks(const OcpQp& qp, bool eliminate, RiccatiIpmWorkspace* workspace,
+                  QpResult* result) {
+  const int n = qp.horizon();
+  workspace->inputs.resize(n + 1);
+  int kept = -1;
+  for (int k = 0; k <= n; ++k) {
+    StageInputs& in = workspace->inputs[k];
+    FindSlacks(qp.stages[k], eliminate, &in, &workspace->row_owner);
+    result->eliminated_slacks += static_cast<int>(in.slacks.size());
+    if (k == n) break;
+    const int stage_kept = static_cast<int>(in.kept.size());
+    kept = k == 0 || stage_kept == kept ? stage_kept : -2;
+  }
+  return std::max(kept, -1);
+}
+
+// The iterations with the first kernel size of kFixedRiccatiSizes from index I that matches
+// (states, kept inputs), or with run-time sized blocks.
+template <std::size_t I = 0>
+void IterateWithBlockSizes(const OcpQp& qp, const RiccatiIpmOptions& options, int states,
+                           int kept_inputs, RiccatiIpmWorkspace* workspace, QpResult& result) {
+  if constexpr (I < kFixedRiccatiSizes.size()) {
+    constexpr RiccatiBlockSizes kSizes = kFixedRiccatiSizes[I];
+    if (!options.fixed_size_kernels || states != kSizes.states || kept_inputs != kSizes.inputs) {
+      IterateWithBlockSizes<I + 1>(qp, options, states, kept_inputs, workspace, result);
+      return;
+    }
+    Iteration<kSizes.states, kSizes.inputs> it(qp, workspace);
+    result.fixed_size_kernels = true;
+    Iterate(qp, options, it, result);
+  } else {
+    Iteration<Eigen::Dynamic, Eigen::Dynamic> it(qp, workspace);
+    Iterate(qp, options, it, result);
+  }
+}
+
 }  // namespace
 
 const char* QpStatusName(QpStatus status) {
@@ -646,9 +784,9 @@ QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
   }
   OcpQpIterate& w = workspace_->iterate;
   ColdStart(qp, &w);
-  Iteration it(qp, options_.eliminate_slacks, workspace_.get());
-  result.eliminated_slacks = it.eliminated_slacks();
-  Iterate(qp, options_, it, result);
+  const int kept_inputs = FindAllSlacks(qp, options_.eliminate_slacks, workspace_.get(), &result);
+  IterateWithBlockSizes(qp, options_, static_cast<int>(qp.x0.size()), kept_inputs, workspace_.get(),
+                        result);
   result.solution = w;
   if (result.status == QpStatus::kMaxIterations) {
     result.residuals = ComputeKktResiduals(qp, w);

@@ -13,6 +13,7 @@
 //
 // Status reports, never NaN: the returned iterate is the last finite one, and a failure says why.
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -31,6 +32,19 @@ enum class QpStatus {
 
 const char* QpStatusName(QpStatus status);
 
+// Block sizes of the Riccati recursion: the QP's state size and the inputs each dynamics stage
+// keeps after the slack elimination.
+struct RiccatiBlockSizes {
+  int states = 0, inputs = 0;
+};
+
+// The block sizes whose recursion runs on compile-time sized Eigen blocks (dispatched once per
+// solve; the same arithmetic, unrolled, without the run-time kernels' set-up per product): the
+// MPC's QPs of the horizontal model (6 states and the 2 previous inputs; 2 inputs), the 3-D
+// model (10 + 3; 3) and the 6-DOF tracking model (12 + 6; 6). Any other size, or stages keeping
+// different numbers of inputs, runs on run-time sized blocks.
+inline constexpr std::array<RiccatiBlockSizes, 3> kFixedRiccatiSizes = {{{8, 2}, {13, 3}, {18, 6}}};
+
 struct RiccatiIpmOptions {
   int max_iterations = 50;
   // On the KKT residuals (infinity norms; stationarity and dynamics relative to the largest cost
@@ -40,12 +54,16 @@ struct RiccatiIpmOptions {
   // Eliminate slack inputs from the Riccati recursion (see above); false runs it over every input
   // (the same QP, the same iterates up to rounding: the reference of the tests).
   bool eliminate_slacks = true;
+  // Use the compile-time sized kernels for the sizes of kFixedRiccatiSizes; false runs every
+  // size on run-time sized blocks (the same iterates up to rounding: the reference of the tests).
+  bool fixed_size_kernels = true;
 };
 
 struct QpResult {
   QpStatus status = QpStatus::kInvalidInput;
   int iterations = 0;
-  int eliminated_slacks = 0;  // slack inputs kept out of the Riccati recursion, all stages
+  int eliminated_slacks = 0;        // slack inputs kept out of the Riccati recursion, all stages
+  bool fixed_size_kernels = false;  // the recursion ran on compile-time sized blocks
   OcpQpIterate solution;
   KktResiduals residuals;
   std::string message;  // for logs: what failed and where

@@ -278,8 +278,10 @@ TEST(RiccatiIpm, WorkspaceReuseAcrossQpsOfDifferentSizesChangesNoSolution) {
     int nx, nu, horizon, slacks;
   };
   const RiccatiIpm reused;
-  const Shape shapes[] = {{6, 2, 15, 2}, {4, 2, 10, 0}, {8, 3, 20, 1},
-                          {6, 2, 15, 2}, {10, 3, 8, 2}, {4, 2, 10, 0}};
+  // (8, 2) and (13, 3) run on the compile-time sized kernels, the others on run-time sized ones.
+  const Shape shapes[] = {{6, 2, 15, 2}, {4, 2, 10, 0},  {8, 2, 15, 2},
+                          {8, 3, 20, 1}, {13, 3, 10, 1}, {6, 2, 15, 2},
+                          {8, 2, 12, 3}, {10, 3, 8, 2},  {4, 2, 10, 0}};
   unsigned seed = 1;
   for (const Shape& shape : shapes) {
     SCOPED_TRACE("nx " + std::to_string(shape.nx) + " horizon " + std::to_string(shape.horizon));
@@ -303,6 +305,85 @@ TEST(RiccatiIpm, WorkspaceReuseAcrossQpsOfDifferentSizesChangesNoSolution) {
   EXPECT_EQ(reused.Solve(infeasible).status, QpStatus::kInfeasible);
   const OcpQp qp = RandomQp(9, 6, 2, 15, 2);
   EXPECT_EQ(reused.Solve(qp).solution.u[3], RiccatiIpm().Solve(qp).solution.u[3]);
+}
+
+double DualDistance(const OcpQpIterate& a, const OcpQpIterate& b) {
+  double d = 0.0;
+  for (size_t k = 0; k < a.lambda.size(); ++k) {
+    d = std::max(d, (a.lambda[k] - b.lambda[k]).lpNorm<Eigen::Infinity>());
+    if (k > 0) d = std::max(d, (a.pi[k] - b.pi[k]).lpNorm<Eigen::Infinity>());
+  }
+  return d;
+}
+
+// Every block size with compile-time sized kernels, solved with them and with the run-time
+// sized ones: the same arithmetic in another order, so the same iterates to rounding while the
+// barrier weights are moderate (three iterations, 1e-12), with and without the MPC's penalties.
+// Solved to convergence with the penalties (the MPC's regime), the same iteration count and
+// solution to 1e-9, and Ipopt's. (Without them, about one random QP in 30 of these shapes ends
+// with a spurious "not convex" near convergence, at whichever iteration rounding decides: the
+// Schur complements lose definiteness as the weights spread, before this change too; see
+// MatchesIpoptOnRandomStageStructuredQps for the converged unpenalized comparison.)
+TEST(RiccatiIpm, FixedSizeKernelsMatchTheRunTimeSizedOnesOnEverySupportedSize) {
+  for (const RiccatiBlockSizes& sizes : kFixedRiccatiSizes) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      for (const bool penalized : {false, true}) {
+        SCOPED_TRACE("nx " + std::to_string(sizes.states) + " nu " + std::to_string(sizes.inputs) +
+                     " seed " + std::to_string(seed) + (penalized ? " penalized" : ""));
+        const int slacks = 1 + seed % 2;
+        OcpQp qp = RandomQp(seed, sizes.states, sizes.inputs, 10, slacks);
+        if (penalized) {  // slack_penalty 1e5 (L2 weight 2e5)
+          for (int k = 0; k < qp.horizon(); ++k) {
+            for (int i = 0; i < slacks; ++i) {
+              qp.stages[k].R(sizes.inputs + i, sizes.inputs + i) = 2e5;
+              qp.stages[k].r[sizes.inputs + i] = 1e5;
+            }
+          }
+        }
+        const double scale = penalized ? 2e5 : 5.0;
+        for (const int max_iterations : {3, 50}) {
+          if (max_iterations == 50 && !penalized) continue;
+          RiccatiIpmOptions fixed_options, run_time_options;
+          run_time_options.fixed_size_kernels = false;
+          fixed_options.max_iterations = run_time_options.max_iterations = max_iterations;
+          const QpResult fixed = RiccatiIpm(fixed_options).Solve(qp);
+          const QpResult reference = RiccatiIpm(run_time_options).Solve(qp);
+          EXPECT_TRUE(fixed.fixed_size_kernels);
+          EXPECT_FALSE(reference.fixed_size_kernels);
+          EXPECT_EQ(fixed.status, reference.status);
+          EXPECT_EQ(fixed.iterations, reference.iterations);
+          EXPECT_EQ(fixed.eliminated_slacks, 10 * slacks);
+          const double tolerance = max_iterations == 3 ? 1e-12 : 1e-9;
+          EXPECT_LE(PrimalDistance(fixed.solution, reference.solution), tolerance);
+          EXPECT_LE(DualDistance(fixed.solution, reference.solution), tolerance * scale);
+        }
+        // Against Ipopt as in LargeSlackPenaltiesSolveToIpoptsSolutionInFewIterations; with up to
+        // 18 states Ipopt's own solution is good to a few 1e-6 at this scale.
+        if (penalized) ExpectMatchesIpopt(qp, 1e-5, 1e-9 * 2e5);
+      }
+    }
+  }
+}
+
+// Block sizes without compile-time kernels fall back to the run-time sized ones and still solve
+// the QP: a state size beyond the largest fixed one, a fixed state size with another input
+// count, and a fixed size at every stage but one that keeps a slack in the recursion (it enters
+// the dynamics there).
+TEST(RiccatiIpm, OtherBlockSizesFallBackToRunTimeSizedKernels) {
+  for (unsigned seed = 1; seed <= 2; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const OcpQp large = RandomQp(seed, 20, 3, 8, 1);
+    const QpResult large_result = ExpectMatchesIpopt(large, 1e-8, 1e-8);
+    EXPECT_FALSE(large_result.fixed_size_kernels);
+    const OcpQp other_inputs = RandomQp(seed, 8, 3, 12, 1);
+    EXPECT_FALSE(ExpectMatchesIpopt(other_inputs, 1e-8, 1e-8).fixed_size_kernels);
+    OcpQp uneven = RandomQp(seed, 8, 2, 12, 2);
+    EXPECT_TRUE(RiccatiIpm().Solve(uneven).fixed_size_kernels);
+    uneven.stages[5].B(0, 3) = 0.3;
+    const QpResult uneven_result = ExpectMatchesIpopt(uneven, 1e-8, 1e-8);
+    EXPECT_FALSE(uneven_result.fixed_size_kernels);
+    EXPECT_EQ(uneven_result.eliminated_slacks, 12 * 2 - 1);
+  }
 }
 
 TEST(RiccatiIpm, EqualityOnlyQpMatchesTheDenseKktSolveInOneNewtonStep) {
