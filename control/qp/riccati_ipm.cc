@@ -55,6 +55,57 @@ auto Times(const L& l, const R& r) {
   }
 }
 
+// The Cholesky factorization L L' of a small compile-time sized symmetric matrix (its lower
+// triangle) and solves with it, the interface of Eigen::LLT: Eigen's runs its run-time blocked
+// kernels (triangular_solve_matrix) even at 2 x 2 and 3 x 3, 2 and 8 % of the horizontal and 3-D
+// QPs' solves (qp_bench); at 6 x 6 Eigen's are faster. Fails on a pivot that is not positive (or
+// not a number).
+template <int N>
+class SmallLlt {
+ public:
+  using Matrix = Eigen::Matrix<double, N, N>;
+  void compute(const Matrix& a) {
+    l_ = a;
+    ok_ = true;
+    for (int j = 0; j < N; ++j) {
+      double pivot = l_(j, j);
+      for (int k = 0; k < j; ++k) pivot -= l_(j, k) * l_(j, k);
+      if (!(pivot > 0.0)) {
+        ok_ = false;
+        return;
+      }
+      pivot = std::sqrt(pivot);
+      l_(j, j) = pivot;
+      for (int i = j + 1; i < N; ++i) {
+        double v = l_(i, j);
+        for (int k = 0; k < j; ++k) v -= l_(i, k) * l_(j, k);
+        l_(i, j) = v / pivot;
+      }
+    }
+  }
+  Eigen::ComputationInfo info() const { return ok_ ? Eigen::Success : Eigen::NumericalIssue; }
+  // b := (L L')^-1 b, column by column.
+  template <class B>
+  void solveInPlace(B& b) const {
+    for (int c = 0; c < b.cols(); ++c) {
+      for (int i = 0; i < N; ++i) {
+        double v = b(i, c);
+        for (int k = 0; k < i; ++k) v -= l_(i, k) * b(k, c);
+        b(i, c) = v / l_(i, i);
+      }
+      for (int i = N - 1; i >= 0; --i) {
+        double v = b(i, c);
+        for (int k = i + 1; k < N; ++k) v -= l_(k, i) * b(k, c);
+        b(i, c) = v / l_(i, i);
+      }
+    }
+  }
+
+ private:
+  Matrix l_;
+  bool ok_ = false;
+};
+
 // Per-stage data of one interior-point iteration: the factorization of the Newton system's
 // Riccati recursion (fixed for predictor and corrector) and the vectors of one solve with it.
 // The intermediates live here too, so that their storage is reused across iterations instead of
@@ -83,7 +134,7 @@ struct StageWork {
   MatrixXX P;    // value-function Hessian at this stage
   MatrixUX Hux;  // S~ + B' P_{k+1} A
   MatrixUX K;    // feedback -Huu^-1 Hux
-  Eigen::LLT<MatrixUU> Huu;
+  std::conditional_t<kFixed && NU <= 3, SmallLlt<NU>, Eigen::LLT<MatrixUU>> Huu;
   VectorX p;   // value-function gradient
   VectorU kk;  // feedforward
   VectorX qt;  // reweighted gradients of the Newton QP
