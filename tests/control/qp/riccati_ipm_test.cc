@@ -296,7 +296,9 @@ TEST(RiccatiIpm, WorkspaceReuseAcrossQpsOfDifferentSizesChangesNoSolution) {
       EXPECT_EQ(again.solution.x[k], fresh.solution.x[k]) << "stage " << k;
       EXPECT_EQ(again.solution.u[k], fresh.solution.u[k]) << "stage " << k;
       EXPECT_EQ(again.solution.lambda[k], fresh.solution.lambda[k]) << "stage " << k;
-      if (k > 0) EXPECT_EQ(again.solution.pi[k], fresh.solution.pi[k]) << "stage " << k;
+      if (k > 0) {
+        EXPECT_EQ(again.solution.pi[k], fresh.solution.pi[k]) << "stage " << k;
+      }
     }
   }
   // A failed solve leaves nothing behind either.
