@@ -70,7 +70,8 @@ struct StateSlack {
 
 // One SQP step on the multiple-shooting problem (see MpcNlpBase::SqpStep).
 struct SqpStepOutcome {
-  bool ok = false;
+  bool ok = false;       // the QP converged: the full step was taken
+  bool inexact = false;  // the QP stopped at its iteration limit at a feasible step, taken
   int qp_iterations = 0;
   double step_norm = 0.0;  // infinity norm of the primal step
   std::string status;      // the QP solver's status and message, for logs
@@ -107,7 +108,9 @@ class MpcNlpBase : public Ipopt::TNLP {
   // convex part of the dynamics' curvature under the previous step's multipliers (none on a
   // cold start; the obstacle rows' curvature is left out), solved by the structured QP solver,
   // full step. On success the result is the stored solution and the next step's linearization
-  // point and multipliers.
+  // point and multipliers. A QP stopped by its iteration limit at an iterate that satisfies the
+  // linearized constraints is taken too (`inexact`, LastSolveInexact), without its multipliers;
+  // any other QP failure changes nothing.
   virtual SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) = 0;
   const CallbackTimes& callback_times() const { return callback_times_; }
 

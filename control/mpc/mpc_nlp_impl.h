@@ -140,10 +140,14 @@ class MpcNlp final : public MpcNlpBase {
     out.qp_iterations = r.iterations;
     out.status = QpStatusName(r.status);
     if (!r.message.empty()) out.status += ": " + r.message;
-    last_inexact_ = false;
     last_ok_ = r.ok();
-    last_status_ = r.ok() ? Ipopt::SUCCESS : Ipopt::ERROR_IN_STEP_COMPUTATION;
-    if (!r.ok()) return out;
+    last_inexact_ = !r.ok() && IsFeasibleStep(r);
+    last_status_ = r.ok()          ? Ipopt::SUCCESS
+                   : last_inexact_ ? Ipopt::MAXITER_EXCEEDED
+                                   : Ipopt::ERROR_IN_STEP_COMPUTATION;
+    if (!last_ok_ && !last_inexact_) return out;
+    out.ok = last_ok_;
+    out.inexact = last_inexact_;
     const OcpQpIterate& w = r.solution;
     for (int k = 0; k <= p_; ++k) {
       for (int i = 0; i < kNx; ++i) {
@@ -164,15 +168,21 @@ class MpcNlp final : public MpcNlpBase {
         z_[SoftSlack(k + 1, r)] = w.u[k][kNu + rows_per_stage_ + r];
       }
     }
-    out.ok = true;
     sol_ = z_;
     sol_zl_.assign(n_, 0.0);
     sol_zu_.assign(n_, 0.0);
     // The QP's dynamics multipliers are the NLP's (Ipopt's sign: pi = -lambda); the next step's
     // Hessian takes the dynamics curvature with them. The obstacle rows stay Gauss-Newton.
+    // An inexact step's multipliers are not converged (stationarity is what its QP is short of,
+    // by up to 1e19 on the paper tracking worlds): they are dropped, so the next step's Hessian
+    // is Gauss-Newton, as after a cold start. (Measured on track_sinusoid / track_spiral, mean
+    // tracking error against Ipopt's 5.36 / 2.90 m: 5.39 / 3.16 m; the unconverged multipliers
+    // gave 6.25 / 2.76 m, keeping the last converged ones, shifted ever further, 5.31 / 4.31 m.)
     sol_lambda_.assign(m_, 0.0);
-    for (int k = 0; k < p_; ++k) {
-      for (int i = 0; i < kNx; ++i) sol_lambda_[k * kNx + i] = -w.pi[k + 1][i];
+    if (last_ok_) {
+      for (int k = 0; k < p_; ++k) {
+        for (int i = 0; i < kNx; ++i) sol_lambda_[k * kNx + i] = -w.pi[k + 1][i];
+      }
     }
     lambda_ = sol_lambda_;
     sol_slot_ids_ = par_.slot_ids;
@@ -516,6 +526,28 @@ class MpcNlp final : public MpcNlpBase {
     return p_ * kNx + p_ * rows_per_stage_ + (k - 1) * soft_.size() + r;
   }
   static constexpr double kUsableViolation = 1e-4;
+  // Whether a QP the interior point left unconverged (iteration limit) stopped at a feasible step:
+  // its iterate satisfies the linearised dynamics and the inequality rows (bounds, linearised
+  // obstacle and soft rows) to kFeasibleStepViolation, so only optimality is short. Such a step is
+  // applied, as an inexact solve (acados' SQP-RTI applies HPIPM's max-iteration iterate likewise,
+  // unchecked). The limit is hit where the QP is degenerate, e.g. on the paper tracking worlds a
+  // measured surge above its 1.55 m/s bound, with u' >= 0, leaves the QP one feasible surge
+  // (u' = 0, the bound relaxed to the measured speed) and no interior; the interior point then
+  // drives complementarity to 1e-30 with stationarity stuck. Rejecting those steps applied the
+  // stored plan ever further down its stages until it ran out (988 of 1000 periods failed,
+  // 64.9 m mean tracking error on track_sinusoid). Any other status (infeasible, not convex,
+  // numerical error) is rejected: the controller keeps the stored plan.
+  static constexpr double kFeasibleStepViolation = 1e-8;
+  static bool IsFeasibleStep(const QpResult& r) {
+    return r.status == QpStatus::kMaxIterations && r.residuals.dynamics <= kFeasibleStepViolation &&
+           r.residuals.inequality <= kFeasibleStepViolation && AllFinite(r.solution);
+  }
+  static bool AllFinite(const OcpQpIterate& w) {
+    for (size_t k = 0; k < w.x.size(); ++k) {
+      if (!w.x[k].allFinite() || !w.u[k].allFinite()) return false;
+    }
+    return true;
+  }
   double MaxViolation(const Number* g) const {
     double v = 0.0;
     for (int r = 0; r < p_ * kNx; ++r) v = std::max(v, std::abs(g[r]));

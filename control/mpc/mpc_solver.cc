@@ -144,8 +144,13 @@ SolveOutcome MpcSolver::SolveSqp(bool warm) {
     const SqpStepOutcome step = nlp_->SqpStep(qp_solver_);
     out.iterations += step.qp_iterations;
     out.status = step.status;
-    out.ok = out.ok || step.ok;  // a failed later cold step keeps the earlier stored solution
-    if (!step.ok || step.step_norm < kColdSqpStepTolerance) break;
+    if (step.ok || step.inexact) {
+      // The stored solution is this step's: a converged earlier cold step does not make an
+      // inexact later one exact.
+      out.ok = step.ok;
+      out.inexact = step.inexact;
+    }  // a failed later cold step keeps the earlier stored solution and its flags
+    if (!(step.ok || step.inexact) || step.step_norm < kColdSqpStepTolerance) break;
   }
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

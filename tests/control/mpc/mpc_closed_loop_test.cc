@@ -237,6 +237,51 @@ physics: {rate: 200}
             << " ms, failures " << r.mpc["failures"] << "\n";
 }
 
+// worlds/paper/track_spiral.yaml's first 40 s with sqp_rti: a 2 m/s reference beyond the
+// u <= 1.55 m/s bound with u' >= 0 (no braking), measured speed above the bound (the noise and
+// the hold), where most QPs hit their iteration limit degenerate but at a feasible step. Those
+// steps are taken as inexact solves (MpcNlp::SqpStep); rejecting them applied the stored plan
+// until it ran out and diverged: 35.2 m mean error, 356 of 400 solves failed. Ipopt on the same
+// world and span: 1.99 m; sqp_rti with the inexact steps 2.36 m (1.19x; over the world's whole
+// 100 s, scripts/solver_quality_table.py, 3.16 against 2.90 m, 1.09x). The bound, 1.5x Ipopt's,
+// tells a loop that follows from one that diverges without pinning the rounding of the QP.
+TEST(MpcClosedLoopTest, SqpRtiFollowsThePaperExactSpiralNearIpoptsError) {
+  LoopResult r = RunLoop(R"(
+vehicle:
+  actuation:
+    kind: fully_actuated
+    tau_min: [-500, -500, -500, -50, -100, -100]
+    tau_max: [500, 500, 500, 50, 100, 100]
+  initial: {x: 35, y: 0, z: 0, psi: 1.570796327}
+mission:
+  duration: 40
+  reference: {kind: spiral, radius: 10, omega: 0.2, phase: 15, climb: 0.08, z0: 5}
+  tracking_window_start: 20
+controller:
+  kind: mpc
+  period: 0.1
+  mpc:
+    model: tracking_6dof
+    solver: sqp_rti
+    horizon: 20
+    Q: [1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 10, 10, 10, 1e-2, 1e-2, 10]
+    R: [1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3]
+    S: [1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2]
+    input_min: [0, -0.436332313, -0.436332313, -0.05, -0.5235987756, -0.5235987756]
+    input_max: [4.4, 0.436332313, 0.436332313, 0.05, 0.5235987756, 0.5235987756]
+    state_min: [0, -0.5, -0.5, -0.3490658504, -0.5235987756, -0.5235987756, -.inf, -.inf, -.inf, -.inf, -1.396263402, -.inf]
+    state_max: [1.55, 0.5, 0.5, 0.3490658504, 0.5235987756, 0.5235987756, .inf, .inf, .inf, .inf, 1.396263402, .inf]
+noise: {measurement_variance: 1e-5}
+physics: {rate: 200}
+)");
+  constexpr double kIpoptMeanError = 1.99;  // m, the same world and span with Ipopt
+  EXPECT_LT(r.mean_tracking_error, 1.5 * kIpoptMeanError);
+  EXPECT_LE(r.mpc["failures"], 0.05 * r.mpc["solves"]);
+  EXPECT_GT(r.mpc["inexact"], 0.0);  // the degenerate QPs this test is about still occur
+  std::cout << "mean error " << r.mean_tracking_error << " m, failures " << r.mpc["failures"]
+            << ", inexact " << r.mpc["inexact"] << " of " << r.mpc["solves"] << "\n";
+}
+
 TEST(MpcClosedLoopTest, FailedSolvesAreCountedLoggedAndNeverCrash) {
   std::string yaml = kHorizontal;
   yaml.replace(yaml.find("duration: 45"), 12, "duration: 3");
