@@ -743,7 +743,11 @@ void Iterate(const OcpQp& qp, const RiccatiIpmOptions& options, Iteration& it, Q
       const double mu_aff = it.ComplementarityAfter(alpha_aff);
       const double sigma = std::pow(mu_aff / mu, 3);
       it.KeepAffine();
-      it.Direction(sigma * mu, true);
+      // The centring target never falls below a hundredth of the tolerance: on the degenerate
+      // QPs of an infeasible reference (a bound the inputs cannot leave, no interior) a full
+      // predictor step drove sigma mu to ~1e-30, the complementarity collapsed while
+      // stationarity stayed off, and the stopped iterate was whatever the collapse left.
+      it.Direction(std::max(sigma * mu, 1e-2 * tol), true);
       alpha = std::min(1.0, kFractionToBoundary * it.MaxStep());
     }
     if (!it.DirectionFinite()) {
