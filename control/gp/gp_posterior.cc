@@ -30,6 +30,7 @@ GpPosterior::GpPosterior(const SeArdHyperparameters& hyper, const Eigen::MatrixX
       signal_variance_(hyper.signal_std * hyper.signal_std),
       inverse_lengthscales_(hyper.lengthscales.cwiseInverse()) {
   scaled_basis_ = basis.array().rowwise() * inverse_lengthscales_.transpose().array();
+  basis_by_input_ = scaled_basis_.transpose();
 }
 
 GpPosterior GpPosterior::Exact(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
@@ -79,71 +80,88 @@ GpPosterior GpPosterior::Fitc(const Eigen::MatrixXd& x, const Eigen::VectorXd& y
   return posterior;
 }
 
-double GpPosterior::Mean(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+void GpPosterior::KernelTerms(const Eigen::Ref<const Eigen::VectorXd>& x, double* scaled_x,
+                              double* terms) const {
   const Eigen::Index d = scaled_basis_.cols();
-  double mean = 0.0;
-  for (Eigen::Index i = 0; i < scaled_basis_.rows(); ++i) {
-    const double* z = scaled_basis_.row(i).data();
-    double squared = 0.0;
-    for (Eigen::Index j = 0; j < d; ++j) {
-      const double diff = x(j) * inverse_lengthscales_(j) - z[j];
-      squared += diff * diff;
+  const Eigen::Index count = scaled_basis_.rows();
+  for (Eigen::Index j = 0; j < d; ++j) scaled_x[j] = x(j) * inverse_lengthscales_(j);
+  // Input by input over all basis points (the loop over them vectorises); each point's squared
+  // distance is still summed over the inputs in order.
+  std::fill(terms, terms + count, 0.0);
+  for (Eigen::Index j = 0; j < d; ++j) {
+    const double* z = basis_by_input_.row(j).data();
+    const double xj = scaled_x[j];
+    for (Eigen::Index i = 0; i < count; ++i) {
+      const double diff = xj - z[i];
+      terms[i] += diff * diff;
     }
-    mean += weights_(i) * std::exp(-0.5 * squared);
   }
+  // exp rounds to +0 below this: the call (and its slow underflow path) can be skipped.
+  constexpr double kExpUnderflow = -746.0;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const double exponent = -0.5 * terms[i];
+    terms[i] = weights_(i) * (exponent < kExpUnderflow ? 0.0 : std::exp(exponent));
+  }
+}
+
+double GpPosterior::Mean(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  thread_local Eigen::VectorXd scaled_x, terms;
+  scaled_x.resize(scaled_basis_.cols());
+  terms.resize(scaled_basis_.rows());
+  KernelTerms(x, scaled_x.data(), terms.data());
+  double mean = 0.0;
+  for (Eigen::Index i = 0; i < terms.size(); ++i) mean += terms(i);
   return signal_variance_ * mean;
 }
 
 double GpPosterior::MeanAndGradient(const Eigen::Ref<const Eigen::VectorXd>& x,
                                     Eigen::Ref<Eigen::VectorXd> gradient) const {
   const Eigen::Index d = scaled_basis_.cols();
+  thread_local Eigen::VectorXd scaled_x, terms;
+  scaled_x.resize(d);
+  terms.resize(scaled_basis_.rows());
+  KernelTerms(x, scaled_x.data(), terms.data());
   gradient.setZero();
   double mean = 0.0;
-  for (Eigen::Index i = 0; i < scaled_basis_.rows(); ++i) {
+  for (Eigen::Index i = 0; i < terms.size(); ++i) {
     const double* z = scaled_basis_.row(i).data();
-    double squared = 0.0;
-    for (Eigen::Index j = 0; j < d; ++j) {
-      const double diff = x(j) * inverse_lengthscales_(j) - z[j];
-      squared += diff * diff;
-    }
-    const double term = weights_(i) * std::exp(-0.5 * squared);
+    const double term = terms(i);
     mean += term;
     // d/dx_j exp(-1/2 |x/l - z/l|^2) = -(x_j/l_j - z_j/l_j) / l_j * exp(...)
-    for (Eigen::Index j = 0; j < d; ++j) {
-      gradient(j) -= term * (x(j) * inverse_lengthscales_(j) - z[j]);
-    }
+    for (Eigen::Index j = 0; j < d; ++j) gradient(j) -= term * (scaled_x(j) - z[j]);
   }
   gradient.array() *= signal_variance_ * inverse_lengthscales_.array();
   return signal_variance_ * mean;
 }
 
+double GpPosterior::DerivativeFactors(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                      Eigen::Ref<Eigen::MatrixXd> differences,
+                                      Eigen::Ref<Eigen::VectorXd> terms) const {
+  thread_local Eigen::VectorXd scaled_x;
+  scaled_x.resize(scaled_basis_.cols());
+  KernelTerms(x, scaled_x.data(), terms.data());
+  for (Eigen::Index j = 0; j < differences.cols(); ++j) {
+    differences.col(j).array() =
+        (scaled_x(j) - basis_by_input_.row(j).transpose().array()) * inverse_lengthscales_(j);
+  }
+  double sum_terms = 0.0;
+  for (Eigen::Index i = 0; i < terms.size(); ++i) sum_terms += terms(i);
+  return sum_terms;
+}
+
 double GpPosterior::MeanGradientHessian(const Eigen::Ref<const Eigen::VectorXd>& x,
                                         Eigen::Ref<Eigen::VectorXd> gradient,
                                         Eigen::Ref<Eigen::MatrixXd> hessian) const {
-  // k_i = sf^2 e_i, a_i = Lambda^-1 (x - z_i):  grad = -sum w_i k_i a_i,
-  // Hessian = sum w_i k_i (a_i a_i^T - Lambda^-1) = A^T diag(w k) A - sum(w k) Lambda^-1, with
-  // the a_i as rows of A: one matrix product instead of M rank-one updates. The scratch is per
-  // thread and keeps its size, so repeated calls do not allocate.
+  // The Hessian as A^T diag(t) A: one matrix product instead of M rank-one updates. The
+  // scratch is per thread and keeps its size, so repeated calls do not allocate.
   const Eigen::Index d = scaled_basis_.cols();
   const Eigen::Index count = scaled_basis_.rows();
-  thread_local RowMajorMatrix differences, weighted;
+  thread_local Eigen::MatrixXd differences, weighted;
   thread_local Eigen::VectorXd terms;
   differences.resize(count, d);
   weighted.resize(count, d);
   terms.resize(count);
-  double sum_terms = 0.0;  // summed in order, as Mean() does, so both give the same value
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const double* z = scaled_basis_.row(i).data();
-    double* a = differences.row(i).data();
-    double squared = 0.0;
-    for (Eigen::Index j = 0; j < d; ++j) {
-      const double diff = x(j) * inverse_lengthscales_(j) - z[j];
-      squared += diff * diff;
-      a[j] = diff * inverse_lengthscales_(j);
-    }
-    terms(i) = weights_(i) * std::exp(-0.5 * squared);
-    sum_terms += terms(i);
-  }
+  const double sum_terms = DerivativeFactors(x, differences, terms);
   weighted.noalias() = terms.asDiagonal() * differences;
   gradient.noalias() = -signal_variance_ * (differences.transpose() * terms);
   hessian.noalias() = differences.transpose() * weighted;

@@ -46,11 +46,25 @@ class GpPosterior {
   using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   GpPosterior(const SeArdHyperparameters& hyper, const Eigen::MatrixXd& basis);
   Eigen::VectorXd KernelVector(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  // What the mean's derivatives are made of, with M basis points z_i: writes the kernel terms
+  // t_i = w_i exp(-1/2 (x - z_i)^T Lambda^-1 (x - z_i)) into `terms` (size M) and the rows
+  // a_i = Lambda^-1 (x - z_i) into `differences` (M x d), and returns sum_i t_i (summed in order,
+  // as Mean() does). Then mean = sf^2 sum t_i, gradient = -sf^2 A^T t and
+  // Hessian = sf^2 (A^T diag(t) A - sum(t) Lambda^-1), Lambda = diag(l^2).
+  double DerivativeFactors(const Eigen::Ref<const Eigen::VectorXd>& x,
+                           Eigen::Ref<Eigen::MatrixXd> differences,
+                           Eigen::Ref<Eigen::VectorXd> terms) const;
+  // Writes x / l into `scaled_x` (size d) and t_i = w_i exp(-1/2 |x/l - z_i/l|^2) into `terms`
+  // (size M): the one evaluation of the kernel the means and their derivatives share, so they
+  // agree bit for bit.
+  void KernelTerms(const Eigen::Ref<const Eigen::VectorXd>& x, double* scaled_x,
+                   double* terms) const;
 
   SeArdHyperparameters hyper_;
   double signal_variance_ = 1.0;
   Eigen::VectorXd inverse_lengthscales_;
-  RowMajorMatrix scaled_basis_;  // z_i / l, one basis point per row (contiguous for the loop)
+  RowMajorMatrix scaled_basis_;    // z_i / l, one basis point per row
+  RowMajorMatrix basis_by_input_;  // its transpose: one input of every basis point per row
   Eigen::VectorXd weights_;
   Eigen::MatrixXd first_factor_;   // L1, lower triangular
   Eigen::MatrixXd second_factor_;  // L2, lower triangular; empty for the exact GP

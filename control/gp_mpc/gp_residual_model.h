@@ -4,7 +4,9 @@
 // where E places GP output o on model state velocity_indices[o]. It has the static interface
 // MpcNlp<Model> expects (kNx, kNu, kActive, kPose, period(), templated Step), so the MPC runs it
 // unchanged on doubles, Jet1 and Jet2: the GP's analytic gradient and Hessian are pushed
-// through the jets by the chain rule. The model inputs join the nominal's nonlinear variables
+// through the jets by the chain rule. For the NLP's Lagrangian Hessian it also offers
+// StepLagrangianHessian, which MpcNlp takes instead of a Jet2 step: the same sums without jets
+// over the GP inputs. The model inputs join the nominal's nonlinear variables
 // (kActive), since the GP reads them (the tracking model's u' enter its step linearly); every
 // GP input must be among kActive (the NLP takes second derivatives over those only), which
 // the constructor checks.
@@ -108,6 +110,67 @@ class GpResidualModel {
   const GpModel& gp() const { return *slot_->model; }
   const Nominal& nominal() const { return nominal_; }
 
+  // sum_i lambda_i * d^2 Step_i / d[x; u]^2, what MpcNlp's Lagrangian takes per stage, equal
+  // bit for bit to summing the Jet2 step's state Hessians over kActive: the nominal's jets over
+  // its own nonlinear variables only, and each GP output's Hessian placed directly (in the NLP
+  // every GP input is a variable, so the chain rule through the jets only copies it).
+  Eigen::Matrix<double, kNx + kNu, kNx + kNu> StepLagrangianHessian(const double* x,
+                                                                    const double* u,
+                                                                    const double* lambda) const {
+    constexpr int kNa = static_cast<int>(kActive.size());
+    constexpr int kNominalActive = static_cast<int>(Nominal::kActive.size());
+    using J2 = Jet2<kNominalActive>;
+    J2 xs[kNx], us[kNu], xn[kNx];
+    for (int i = 0; i < kNx; ++i) xs[i] = J2(x[i]);
+    for (int i = 0; i < kNu; ++i) us[i] = J2(u[i]);
+    int nominal_slot[kNominalActive];  // where each nominal variable sits in kActive
+    for (int a = 0; a < kNominalActive; ++a) {
+      const int v = Nominal::kActive[a];
+      if (v < kNx) {
+        xs[v] = J2::Variable(x[v], a);
+      } else {
+        us[v - kNx] = J2::Variable(u[v - kNx], a);
+      }
+      nominal_slot[a] = ActiveSlot(v);
+    }
+    nominal_.Step(xs, us, xn);
+    const int d = static_cast<int>(gp_inputs_.size());
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, GpModel::kMaxInputs, 1> values(d);
+    int gp_slot[GpModel::kMaxInputs];
+    for (int j = 0; j < d; ++j) {
+      const int index = gp_inputs_[j];
+      values[j] = index < kNx ? x[index] : u[index - kNx];
+      gp_slot[j] = ActiveSlot(index);
+    }
+    slot_->model->PredictMeanDerivatives(values, &mean_, &jacobian_, &hessians_);
+    Eigen::Matrix<double, kNa, kNa> h = Eigen::Matrix<double, kNa, kNa>::Zero();
+    Eigen::Matrix<double, kNa, kNa> state_h;
+    for (int i = 0; i < kNx; ++i) {
+      if (lambda[i] == 0.0) continue;
+      state_h.setZero();
+      for (int a = 0; a < kNominalActive; ++a) {
+        for (int c = 0; c < kNominalActive; ++c) {
+          state_h(nominal_slot[a], nominal_slot[c]) = xn[i].h(a, c);
+        }
+      }
+      for (std::size_t o = 0; o < velocity_indices_.size(); ++o) {
+        if (velocity_indices_[o] != i) continue;
+        Eigen::Matrix<double, kNa, kNa> gp_h = Eigen::Matrix<double, kNa, kNa>::Zero();
+        for (int c = 0; c < d; ++c) {
+          for (int r = 0; r < d; ++r) gp_h(gp_slot[r], gp_slot[c]) += hessians_[o](r, c);
+        }
+        state_h += gp_h;
+      }
+      h += lambda[i] * state_h;
+    }
+    Eigen::Matrix<double, kNx + kNu, kNx + kNu> out =
+        Eigen::Matrix<double, kNx + kNu, kNx + kNu>::Zero();
+    for (int a = 0; a < kNa; ++a) {
+      for (int c = 0; c < kNa; ++c) out(kActive[a], kActive[c]) = h(a, c);
+    }
+    return out;
+  }
+
   template <class S>
   void Step(const S* x, const S* u, S* xn) const {
     nominal_.Step(x, u, xn);
@@ -163,6 +226,11 @@ class GpResidualModel {
       for (int c = 0; c < curved_count; ++c) r.h += jacobian_(row, curved[c]) * z[curved[c]].h;
       xn[velocity_indices_[o]] = xn[velocity_indices_[o]] + r;
     }
+  }
+
+  // The position of [x; u] index `v` in kActive.
+  static int ActiveSlot(int v) {
+    return static_cast<int>(std::find(kActive.begin(), kActive.end(), v) - kActive.begin());
   }
 
   Nominal nominal_;

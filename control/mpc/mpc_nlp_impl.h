@@ -609,9 +609,14 @@ class MpcNlp final : public MpcNlpBase {
     return obstacle_jets_[index];
   }
 
-  // sum_i lambda_i * Hessian(f_i) over the block [x; u].
+  // sum_i lambda_i * Hessian(f_i) over the block [x; u]: the model's own when it has one (the GP
+  // residual model places each output's Hessian without carrying it through jets), else by
+  // jets.
   Eigen::Matrix<double, kNb, kNb> StepLagrangianHessian(const double* x, const double* u,
                                                         const double* lambda) const {
+    if constexpr (requires { model_.StepLagrangianHessian(x, u, lambda); }) {
+      return model_.StepLagrangianHessian(x, u, lambda);
+    }
     using J2 = Jet2<kNa>;
     J2 xs[kNx], us[kNu], xn[kNx];
     for (int i = 0; i < kNx; ++i) xs[i] = J2(x[i]);

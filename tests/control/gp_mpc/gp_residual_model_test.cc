@@ -103,6 +103,44 @@ TEST(GpResidualModelTest, AddsGpMeanAndExactDerivatives) {
   }
 }
 
+// The Lagrangian Hessian the NLP takes per stage (the nominal's jets over its own variables, each
+// GP output's Hessian placed directly) equals the Jet2 step's state Hessians summed with the same
+// multipliers bit for bit, so the NLP's iterates do not change.
+template <class Nominal>
+void ExpectLagrangianHessianOfJets(const GpResidualModel<Nominal>& model,
+                                   const Eigen::Matrix<double, Nominal::kNx + Nominal::kNu, 1>& b,
+                                   const Eigen::Matrix<double, Nominal::kNx, 1>& lambda) {
+  constexpr int kNx = Nominal::kNx;
+  constexpr int kN = Nominal::kNx + Nominal::kNu;
+  using J2 = Jet2<kN>;
+  J2 xs[kN], next[kNx];
+  for (int i = 0; i < kN; ++i) xs[i] = J2::Variable(b[i], i);
+  model.Step(xs, xs + kNx, next);
+  Eigen::Matrix<double, kN, kN> expected = Eigen::Matrix<double, kN, kN>::Zero();
+  for (int i = 0; i < kNx; ++i) expected += lambda[i] * next[i].h;
+  const Eigen::Matrix<double, kN, kN> actual =
+      model.StepLagrangianHessian(b.data(), b.data() + kNx, lambda.data());
+  ASSERT_GT(expected.norm(), 0.0);
+  EXPECT_EQ(actual, expected);
+}
+
+TEST(GpResidualModelTest, LagrangianHessianMatchesTheJetStep) {
+  const HorizontalModel nominal(DensityScaled(Remus100Coefficients{}, 1030.0), 0.1);
+  const ResidualLayout layout = ResidualLayoutFor(PredictionModel::kHorizontal);
+  const GpResidualModel<HorizontalModel> model(nominal, SyntheticResidual(), layout.gp_inputs,
+                                               layout.velocity_indices);
+  const Eigen::Matrix<double, kNb, 1> b =
+      (Eigen::Matrix<double, kNb, 1>() << 1.2, 0.05, -0.03, 3.0, -2.0, 0.4, 2.5, 0.1).finished();
+  // Both parts curved (the nominal's velocities and heading, the GP's outputs), one GP output's
+  // multiplier zero.
+  Eigen::Matrix<double, 6, 1> lambda;
+  lambda << 0.8, 0.0, -1.7, 0.3, -0.6, 2.1;
+  ExpectLagrangianHessianOfJets(model, b, lambda);
+  // GP outputs unweighted: the nominal's curvature alone.
+  lambda << 0.0, 0.0, 0.0, 0.3, -0.6, 2.1;
+  ExpectLagrangianHessianOfJets(model, b, lambda);
+}
+
 TEST(GpResidualModelTest, RejectsMismatchedLayouts) {
   const HorizontalModel nominal(DensityScaled(Remus100Coefficients{}, 1030.0), 0.1);
   const std::shared_ptr<const GpModel> gp = SyntheticResidual();
@@ -160,6 +198,9 @@ TEST(GpResidualModelTest, TrackingResidualReadsTheAccelerationInputs) {
   EXPECT_NEAR(next[0].g[12], fd, 1e-6);
   EXPECT_NEAR(next[0].h(12, 12), fd2, 1e-4);
   EXPECT_GT(std::abs(next[0].h(12, 12)), 1e-3);  // the learned curvature (0.04) is seen
+  Eigen::Matrix<double, 12, 1> lambda;
+  for (int i = 0; i < 12; ++i) lambda[i] = std::cos(2.0 + i);
+  ExpectLagrangianHessianOfJets(model, b, lambda);
 }
 
 }  // namespace
