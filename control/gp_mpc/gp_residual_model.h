@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "control/gp/gp_model.h"
+#include "control/models/active_jet_step.h"
 #include "control/models/jet.h"
 
 namespace auvsim {
@@ -119,21 +120,10 @@ class GpResidualModel {
                                                                     const double* lambda) const {
     constexpr int kNa = static_cast<int>(kActive.size());
     constexpr int kNominalActive = static_cast<int>(Nominal::kActive.size());
-    using J2 = Jet2<kNominalActive>;
-    J2 xs[kNx], us[kNu], xn[kNx];
-    for (int i = 0; i < kNx; ++i) xs[i] = J2(x[i]);
-    for (int i = 0; i < kNu; ++i) us[i] = J2(u[i]);
+    ActiveJet2<Nominal> xn[kNx];
+    StepOverActiveJets(nominal_, x, u, xn);
     int nominal_slot[kNominalActive];  // where each nominal variable sits in kActive
-    for (int a = 0; a < kNominalActive; ++a) {
-      const int v = Nominal::kActive[a];
-      if (v < kNx) {
-        xs[v] = J2::Variable(x[v], a);
-      } else {
-        us[v - kNx] = J2::Variable(u[v - kNx], a);
-      }
-      nominal_slot[a] = ActiveSlot(v);
-    }
-    nominal_.Step(xs, us, xn);
+    for (int a = 0; a < kNominalActive; ++a) nominal_slot[a] = ActiveSlot(Nominal::kActive[a]);
     const int d = static_cast<int>(gp_inputs_.size());
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, GpModel::kMaxInputs, 1> values(d);
     int gp_slot[GpModel::kMaxInputs];
@@ -153,13 +143,12 @@ class GpResidualModel {
           state_h(nominal_slot[a], nominal_slot[c]) = xn[i].h(a, c);
         }
       }
+      // The GP inputs sit in distinct slots: each output's Hessian entry lands on its own.
       for (std::size_t o = 0; o < velocity_indices_.size(); ++o) {
         if (velocity_indices_[o] != i) continue;
-        Eigen::Matrix<double, kNa, kNa> gp_h = Eigen::Matrix<double, kNa, kNa>::Zero();
         for (int c = 0; c < d; ++c) {
-          for (int r = 0; r < d; ++r) gp_h(gp_slot[r], gp_slot[c]) += hessians_[o](r, c);
+          for (int r = 0; r < d; ++r) state_h(gp_slot[r], gp_slot[c]) += hessians_[o](r, c);
         }
-        state_h += gp_h;
       }
       h += lambda[i] * state_h;
     }

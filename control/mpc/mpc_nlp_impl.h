@@ -13,6 +13,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "control/models/active_jet_step.h"
 #include "control/models/jet.h"
 #include "control/mpc/mpc_nlp.h"
 #include "control/mpc/soft_state_rows.h"
@@ -649,19 +650,8 @@ class MpcNlp final : public MpcNlpBase {
     if constexpr (requires { model_.StepLagrangianHessian(x, u, lambda); }) {
       return model_.StepLagrangianHessian(x, u, lambda);
     }
-    using J2 = Jet2<kNa>;
-    J2 xs[kNx], us[kNu], xn[kNx];
-    for (int i = 0; i < kNx; ++i) xs[i] = J2(x[i]);
-    for (int i = 0; i < kNu; ++i) us[i] = J2(u[i]);
-    for (int a = 0; a < kNa; ++a) {
-      const int v = Model::kActive[a];
-      if (v < kNx) {
-        xs[v] = J2::Variable(x[v], a);
-      } else {
-        us[v - kNx] = J2::Variable(u[v - kNx], a);
-      }
-    }
-    model_.Step(xs, us, xn);
+    ActiveJet2<Model> xn[kNx];
+    StepOverActiveJets(model_, x, u, xn);
     Eigen::Matrix<double, kNa, kNa> h = Eigen::Matrix<double, kNa, kNa>::Zero();
     for (int i = 0; i < kNx; ++i) {
       if (lambda[i] != 0.0) h += lambda[i] * xn[i].h;
