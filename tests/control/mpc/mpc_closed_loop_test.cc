@@ -200,17 +200,23 @@ physics: {rate: 200}
             << r.mpc["solve_ms.median"] << " ms, failures " << r.mpc["failures"] << "\n";
 }
 
-TEST(MpcClosedLoopTest, Tracking6dofFollowsAFeasibleSpiral) {
-  LoopResult r = RunLoop(R"(
+// A 40 s spiral-tracking world: the fully actuated vehicle and the tracking_6dof model with its
+// weights; `initial`, `reference`, `mpc` (the solver, inputs and state bounds) and `extra`
+// (top-level keys, e.g. noise) are each test's own.
+std::string SpiralTrackingWorld(const std::string& initial, const std::string& reference,
+                                const std::string& mpc, const std::string& extra = "") {
+  return R"(
 vehicle:
   actuation:
     kind: fully_actuated
     tau_min: [-500, -500, -500, -50, -100, -100]
     tau_max: [500, 500, 500, 50, 100, 100]
-  initial: {x: -9.115943, y: 7.803454, z: 5, psi: -2.278760}
+  initial: )" +
+         initial + R"(
 mission:
   duration: 40
-  reference: {kind: spiral, radius: 10, omega: 0.1, phase: 15, climb: 0.04, z0: 5}
+  reference: )" +
+         reference + R"(
   tracking_window_start: 20
 controller:
   kind: mpc
@@ -221,12 +227,19 @@ controller:
     Q: [1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 10, 10, 10, 1e-2, 1e-2, 10]
     R: [1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3]
     S: [1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2]
-    input_min: [-4.4, -0.4363, -0.4363, -0.05, -0.5236, -0.5236]
+)" + mpc +
+         extra + "physics: {rate: 200}\n";
+}
+
+TEST(MpcClosedLoopTest, Tracking6dofFollowsAFeasibleSpiral) {
+  LoopResult r = RunLoop(
+      SpiralTrackingWorld("{x: -9.115943, y: 7.803454, z: 5, psi: -2.278760}",
+                          "{kind: spiral, radius: 10, omega: 0.1, phase: 15, climb: 0.04, z0: 5}",
+                          R"(    input_min: [-4.4, -0.4363, -0.4363, -0.05, -0.5236, -0.5236]
     input_max: [4.4, 0.4363, 0.4363, 0.05, 0.5236, 0.5236]
     state_min: [0, -0.5, -0.5, -0.3491, -0.5236, -0.5236, -.inf, -.inf, -.inf, -.inf, -1.3963, -.inf]
     state_max: [1.55, 0.5, 0.5, 0.3491, 0.5236, 0.5236, .inf, .inf, .inf, .inf, 1.3963, .inf]
-physics: {rate: 200}
-)");
+)"));
   // A 1 m/s reference within the bounds, braking allowed (worlds/paper/track_spiral_feasible.yaml:
   // eq. 55a's u'_min = 0 would forbid slowing down). The nominal model equals the plant, so the
   // inversion is exact up to the zero-order hold: that world measures 0.003 m mean error after
@@ -242,38 +255,21 @@ physics: {rate: 200}
 // the hold), where most QPs hit their iteration limit degenerate but at a feasible step. Those
 // steps are taken as inexact solves (MpcNlp::SqpStep); rejecting them applied the stored plan
 // until it ran out and diverged: 35.2 m mean error, 356 of 400 solves failed. Ipopt on the same
-// world and span: 1.99 m; sqp_rti with the inexact steps 2.36 m (1.19x; over the world's whole
-// 100 s, scripts/solver_quality_table.py, 3.16 against 2.90 m, 1.09x). The bound, 1.5x Ipopt's,
-// tells a loop that follows from one that diverges without pinning the rounding of the QP.
+// world and span: 1.99 m; sqp_rti with the inexact steps and the QP's centring floor 2.13 m
+// (over the world's whole 100 s, scripts/solver_quality_table.py: 3.17 against 2.89 m, 1.10x).
+// The bound, 1.5x Ipopt's, tells a loop that follows from one that diverges without pinning the
+// rounding of the QP.
 TEST(MpcClosedLoopTest, SqpRtiFollowsThePaperExactSpiralNearIpoptsError) {
-  LoopResult r = RunLoop(R"(
-vehicle:
-  actuation:
-    kind: fully_actuated
-    tau_min: [-500, -500, -500, -50, -100, -100]
-    tau_max: [500, 500, 500, 50, 100, 100]
-  initial: {x: 35, y: 0, z: 0, psi: 1.570796327}
-mission:
-  duration: 40
-  reference: {kind: spiral, radius: 10, omega: 0.2, phase: 15, climb: 0.08, z0: 5}
-  tracking_window_start: 20
-controller:
-  kind: mpc
-  period: 0.1
-  mpc:
-    model: tracking_6dof
-    solver: sqp_rti
-    horizon: 20
-    Q: [1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 10, 10, 10, 1e-2, 1e-2, 10]
-    R: [1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3]
-    S: [1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2]
+  LoopResult r = RunLoop(
+      SpiralTrackingWorld("{x: 35, y: 0, z: 0, psi: 1.570796327}",
+                          "{kind: spiral, radius: 10, omega: 0.2, phase: 15, climb: 0.08, z0: 5}",
+                          R"(    solver: sqp_rti
     input_min: [0, -0.436332313, -0.436332313, -0.05, -0.5235987756, -0.5235987756]
     input_max: [4.4, 0.436332313, 0.436332313, 0.05, 0.5235987756, 0.5235987756]
     state_min: [0, -0.5, -0.5, -0.3490658504, -0.5235987756, -0.5235987756, -.inf, -.inf, -.inf, -.inf, -1.396263402, -.inf]
     state_max: [1.55, 0.5, 0.5, 0.3490658504, 0.5235987756, 0.5235987756, .inf, .inf, .inf, .inf, 1.396263402, .inf]
-noise: {measurement_variance: 1e-5}
-physics: {rate: 200}
-)");
+)",
+                          "noise: {measurement_variance: 1e-5}\n"));
   constexpr double kIpoptMeanError = 1.99;  // m, the same world and span with Ipopt
   EXPECT_LT(r.mean_tracking_error, 1.5 * kIpoptMeanError);
   EXPECT_LE(r.mpc["failures"], 0.05 * r.mpc["solves"]);
