@@ -140,7 +140,7 @@ class GpResidualModel {
       state_h.setZero();
       for (int a = 0; a < kNominalActive; ++a) {
         for (int c = 0; c < kNominalActive; ++c) {
-          state_h(nominal_slot[a], nominal_slot[c]) = xn[i].h(a, c);
+          state_h(nominal_slot[a], nominal_slot[c]) = xn[i].H(a, c);
         }
       }
       // The GP inputs sit in distinct slots: each output's Hessian entry lands on its own.
@@ -211,7 +211,7 @@ class GpResidualModel {
       Jet2<N> r(mean_[row]);
       r.g.noalias() = G * jacobian_.row(row).transpose();
       GH.noalias() = G * hessians_[o];
-      r.h.noalias() = GH * G.transpose();
+      r.h = Jet2<N>::PackedLower(GH * G.transpose());
       for (int c = 0; c < curved_count; ++c) r.h += jacobian_(row, curved[c]) * z[curved[c]].h;
       xn[velocity_indices_[o]] = xn[velocity_indices_[o]] + r;
     }

@@ -26,11 +26,18 @@ struct Jet1 {
 
 template <int N>
 struct Jet2 {
+  // The Hessian is symmetric: its lower triangle, packed column by column, is what the jet
+  // carries (N (N + 1) / 2 instead of N^2 entries: the 3-D model's 10 variables take 55 of
+  // 100, and the arithmetic is per entry). Each packed entry is computed exactly as the lower
+  // entry of the full matrix product would be, so results equal those of a full-matrix jet's
+  // lower triangle bit for bit (jet_test).
+  static constexpr int kPacked = N * (N + 1) / 2;
   using Vec = Eigen::Matrix<double, N, 1>;
+  using Packed = Eigen::Matrix<double, kPacked, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
   double v = 0.0;
   Vec g = Vec::Zero();
-  Mat h = Mat::Zero();
+  Packed h = Packed::Zero();
 
   Jet2() = default;
   Jet2(double value) : v(value) {}  // NOLINT: constants mix freely with jets
@@ -38,6 +45,28 @@ struct Jet2 {
     Jet2 j(value);
     j.g[index] = 1.0;
     return j;
+  }
+  // Where the Hessian's entry (r, c), r >= c, sits in h.
+  static constexpr int PackedIndex(int r, int c) { return c * (2 * N - c - 1) / 2 + r; }
+  // The Hessian's entry (r, c), either triangle.
+  double H(int r, int c) const { return r >= c ? h[PackedIndex(r, c)] : h[PackedIndex(c, r)]; }
+  // The full symmetric Hessian.
+  Mat Hessian() const { return Unpacked(h); }
+  // Packs the lower triangle of `m` (its upper triangle is not read).
+  static Packed PackedLower(const Mat& m) {
+    Packed p;
+    for (int c = 0, i = 0; c < N; ++c) {
+      for (int r = c; r < N; ++r) p[i++] = m(r, c);
+    }
+    return p;
+  }
+  // The symmetric matrix whose lower triangle `p` packs.
+  static Mat Unpacked(const Packed& p) {
+    Mat m;
+    for (int c = 0, i = 0; c < N; ++c) {
+      for (int r = c; r < N; ++r) m(r, c) = m(c, r) = p[i++];
+    }
+    return m;
   }
 };
 
@@ -165,7 +194,12 @@ Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
   Jet2<N> r;
   r.v = a.v * b.v;
   r.g = a.g * b.v + b.g * a.v;
-  r.h = a.h * b.v + b.h * a.v + a.g * b.g.transpose() + b.g * a.g.transpose();
+  for (int c = 0, i = 0; c < N; ++c) {
+    for (int row = c; row < N; ++row, ++i) {
+      // The full product's order: a.h b.v + b.h a.v, then + a.g b.g', then + b.g a.g'.
+      r.h[i] = ((a.h[i] * b.v + b.h[i] * a.v) + a.g[row] * b.g[c]) + b.g[row] * a.g[c];
+    }
+  }
   return r;
 }
 // Unary function with value f, first derivative d1, second derivative d2 at a.v.
@@ -174,7 +208,9 @@ Jet2<N> Chain(const Jet2<N>& a, double f, double d1, double d2) {
   Jet2<N> r;
   r.v = f;
   r.g = a.g * d1;
-  r.h = a.h * d1 + (a.g * a.g.transpose()) * d2;
+  for (int c = 0, i = 0; c < N; ++c) {
+    for (int row = c; row < N; ++row, ++i) r.h[i] = a.h[i] * d1 + (a.g[row] * a.g[c]) * d2;
+  }
   return r;
 }
 template <int N>

@@ -583,7 +583,7 @@ class MpcNlp final : public MpcNlpBase {
   void AddPoseHessian(const Jet2<5>& h, double weight,
                       Eigen::Matrix<double, kNb, kNb>* block) const {
     for (int a : pose_vars_) {
-      for (int c : pose_vars_) (*block)(Model::kPose[a], Model::kPose[c]) += weight * h.h(a, c);
+      for (int c : pose_vars_) (*block)(Model::kPose[a], Model::kPose[c]) += weight * h.H(a, c);
     }
   }
 
@@ -652,10 +652,12 @@ class MpcNlp final : public MpcNlpBase {
     }
     ActiveJet2<Model> xn[kNx];
     StepOverActiveJets(model_, x, u, xn);
-    Eigen::Matrix<double, kNa, kNa> h = Eigen::Matrix<double, kNa, kNa>::Zero();
+    using J2 = ActiveJet2<Model>;
+    typename J2::Packed packed = J2::Packed::Zero();
     for (int i = 0; i < kNx; ++i) {
-      if (lambda[i] != 0.0) h += lambda[i] * xn[i].h;
+      if (lambda[i] != 0.0) packed += lambda[i] * xn[i].h;
     }
+    const Eigen::Matrix<double, kNa, kNa> h = J2::Unpacked(packed);
     Eigen::Matrix<double, kNb, kNb> out = Eigen::Matrix<double, kNb, kNb>::Zero();
     for (int a = 0; a < kNa; ++a) {
       for (int c = 0; c < kNa; ++c) out(Model::kActive[a], Model::kActive[c]) = h(a, c);

@@ -97,7 +97,7 @@ TEST(GpResidualModelTest, AddsGpMeanAndExactDerivatives) {
         const double fd2 =
             (step(pp, out) - step(pm, out) - step(mp, out) + step(mm, out)) / (4.0 * h2 * h2);
         // Second differences: truncation O(h2^2) ~ 1e-6, rounding ~ 1e-15 / h2^2 ~ 1e-9.
-        EXPECT_NEAR(next[out].h(i, k), fd2, 1e-5) << "output " << out << " d2/d" << i << k;
+        EXPECT_NEAR(next[out].H(i, k), fd2, 1e-5) << "output " << out << " d2/d" << i << k;
       }
     }
   }
@@ -117,11 +117,16 @@ void ExpectLagrangianHessianOfJets(const GpResidualModel<Nominal>& model,
   for (int i = 0; i < kN; ++i) xs[i] = J2::Variable(b[i], i);
   model.Step(xs, xs + kNx, next);
   Eigen::Matrix<double, kN, kN> expected = Eigen::Matrix<double, kN, kN>::Zero();
-  for (int i = 0; i < kNx; ++i) expected += lambda[i] * next[i].h;
+  for (int i = 0; i < kNx; ++i) expected += lambda[i] * next[i].Hessian();
   const Eigen::Matrix<double, kN, kN> actual =
       model.StepLagrangianHessian(b.data(), b.data() + kNx, lambda.data());
   ASSERT_GT(expected.norm(), 0.0);
-  EXPECT_EQ(actual, expected);
+  // The NLP reads the lower triangle only (Ipopt's Hessian entries, the eigen-solve of the QP's
+  // convex part); the jets carry just that triangle.
+  const Eigen::Matrix<double, kN, kN> actual_lower = actual.template triangularView<Eigen::Lower>();
+  const Eigen::Matrix<double, kN, kN> expected_lower =
+      expected.template triangularView<Eigen::Lower>();
+  EXPECT_EQ(actual_lower, expected_lower);
 }
 
 TEST(GpResidualModelTest, LagrangianHessianMatchesTheJetStep) {
@@ -196,8 +201,8 @@ TEST(GpResidualModelTest, TrackingResidualReadsTheAccelerationInputs) {
   const double fd = (surge(plus) - surge(minus)) / (2.0 * h);
   const double fd2 = (surge(plus) - 2.0 * surge(b) + surge(minus)) / (h * h);
   EXPECT_NEAR(next[0].g[12], fd, 1e-6);
-  EXPECT_NEAR(next[0].h(12, 12), fd2, 1e-4);
-  EXPECT_GT(std::abs(next[0].h(12, 12)), 1e-3);  // the learned curvature (0.04) is seen
+  EXPECT_NEAR(next[0].H(12, 12), fd2, 1e-4);
+  EXPECT_GT(std::abs(next[0].H(12, 12)), 1e-3);  // the learned curvature (0.04) is seen
   Eigen::Matrix<double, 12, 1> lambda;
   for (int i = 0; i < 12; ++i) lambda[i] = std::cos(2.0 + i);
   ExpectLagrangianHessianOfJets(model, b, lambda);
