@@ -5,6 +5,8 @@
 // Only the operations the models use are provided.
 
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -165,6 +167,13 @@ Jet1<N> cos(const Jet1<N>& a) {
 }
 
 // ---- Jet2 arithmetic
+// f(std::integral_constant<int, c>) for c = 0 .. N-1: the packed Hessian's columns as fixed-size
+// segments (lengths N - c), so that each column's update is one unrolled, vectorised expression.
+template <int N, class F>
+void ForEachColumn(F&& f) {
+  [&]<int... C>(std::integer_sequence<int, C...>) { (f(std::integral_constant<int, C>{}), ...); }
+  (std::make_integer_sequence<int, N>{});
+}
 template <int N>
 Jet2<N> operator+(const Jet2<N>& a, const Jet2<N>& b) {
   Jet2<N> r;
@@ -194,12 +203,14 @@ Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
   Jet2<N> r;
   r.v = a.v * b.v;
   r.g = a.g * b.v + b.g * a.v;
-  for (int c = 0, i = 0; c < N; ++c) {
-    for (int row = c; row < N; ++row, ++i) {
-      // The full product's order: a.h b.v + b.h a.v, then + a.g b.g', then + b.g a.g'.
-      r.h[i] = ((a.h[i] * b.v + b.h[i] * a.v) + a.g[row] * b.g[c]) + b.g[row] * a.g[c];
-    }
-  }
+  // The full product's order: a.h b.v + b.h a.v, then + a.g b.g', then + b.g a.g'.
+  r.h = a.h * b.v + b.h * a.v;
+  ForEachColumn<N>([&](auto column) {
+    constexpr int c = decltype(column)::value;
+    auto h = r.h.template segment<N - c>(Jet2<N>::PackedIndex(c, c));
+    h += a.g.template tail<N - c>() * b.g[c];
+    h += b.g.template tail<N - c>() * a.g[c];
+  });
   return r;
 }
 // Unary function with value f, first derivative d1, second derivative d2 at a.v.
@@ -208,9 +219,12 @@ Jet2<N> Chain(const Jet2<N>& a, double f, double d1, double d2) {
   Jet2<N> r;
   r.v = f;
   r.g = a.g * d1;
-  for (int c = 0, i = 0; c < N; ++c) {
-    for (int row = c; row < N; ++row, ++i) r.h[i] = a.h[i] * d1 + (a.g[row] * a.g[c]) * d2;
-  }
+  ForEachColumn<N>([&](auto column) {
+    constexpr int c = decltype(column)::value;
+    constexpr int i = Jet2<N>::PackedIndex(c, c);
+    r.h.template segment<N - c>(i) =
+        a.h.template segment<N - c>(i) * d1 + (a.g.template tail<N - c>() * a.g[c]) * d2;
+  });
   return r;
 }
 template <int N>
