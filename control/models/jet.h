@@ -43,6 +43,10 @@ struct Jet2 {
 
   Jet2() = default;
   Jet2(double value) : v(value) {}  // NOLINT: constants mix freely with jets
+  // A result the arithmetic below overwrites entirely: zeroing it first was a memset per
+  // operation (3 % of an sqp_rti 3-D period).
+  struct Uninitialized {};
+  explicit Jet2(Uninitialized) : g(), h() {}
   static Jet2 Variable(double value, int index) {
     Jet2 j(value);
     j.g[index] = 1.0;
@@ -176,7 +180,7 @@ void ForEachColumn(F&& f) {
 }
 template <int N>
 Jet2<N> operator+(const Jet2<N>& a, const Jet2<N>& b) {
-  Jet2<N> r;
+  Jet2<N> r{typename Jet2<N>::Uninitialized{}};
   r.v = a.v + b.v;
   r.g = a.g + b.g;
   r.h = a.h + b.h;
@@ -184,7 +188,7 @@ Jet2<N> operator+(const Jet2<N>& a, const Jet2<N>& b) {
 }
 template <int N>
 Jet2<N> operator-(const Jet2<N>& a, const Jet2<N>& b) {
-  Jet2<N> r;
+  Jet2<N> r{typename Jet2<N>::Uninitialized{}};
   r.v = a.v - b.v;
   r.g = a.g - b.g;
   r.h = a.h - b.h;
@@ -192,7 +196,7 @@ Jet2<N> operator-(const Jet2<N>& a, const Jet2<N>& b) {
 }
 template <int N>
 Jet2<N> operator-(const Jet2<N>& a) {
-  Jet2<N> r;
+  Jet2<N> r{typename Jet2<N>::Uninitialized{}};
   r.v = -a.v;
   r.g = -a.g;
   r.h = -a.h;
@@ -200,7 +204,7 @@ Jet2<N> operator-(const Jet2<N>& a) {
 }
 template <int N>
 Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
-  Jet2<N> r;
+  Jet2<N> r{typename Jet2<N>::Uninitialized{}};
   r.v = a.v * b.v;
   r.g = a.g * b.v + b.g * a.v;
   // The full product's order: a.h b.v + b.h a.v, then + a.g b.g', then + b.g a.g'.
@@ -216,7 +220,7 @@ Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
 // Unary function with value f, first derivative d1, second derivative d2 at a.v.
 template <int N>
 Jet2<N> Chain(const Jet2<N>& a, double f, double d1, double d2) {
-  Jet2<N> r;
+  Jet2<N> r{typename Jet2<N>::Uninitialized{}};
   r.v = f;
   r.g = a.g * d1;
   ForEachColumn<N>([&](auto column) {
@@ -252,7 +256,7 @@ Jet2<N> operator-(double b, const Jet2<N>& a) {
 }
 template <int N>
 Jet2<N> operator*(const Jet2<N>& a, double b) {
-  Jet2<N> r;
+  Jet2<N> r{typename Jet2<N>::Uninitialized{}};
   r.v = a.v * b;
   r.g = a.g * b;
   r.h = a.h * b;
