@@ -19,6 +19,9 @@ struct Jet1 {
 
   Jet1() = default;
   Jet1(double value) : v(value) {}  // NOLINT: constants mix freely with jets
+  // A result the arithmetic below overwrites entirely (see Jet2's).
+  struct Uninitialized {};
+  explicit Jet1(Uninitialized) : g() {}
   static Jet1 Variable(double value, int index) {
     Jet1 j(value);
     j.g[index] = 1.0;
@@ -44,7 +47,7 @@ struct Jet2 {
   Jet2() = default;
   Jet2(double value) : v(value) {}  // NOLINT: constants mix freely with jets
   // A result the arithmetic below overwrites entirely: zeroing it first was a memset per
-  // operation (3 % of an sqp_rti 3-D period).
+  // operation (3 % of an sqp_rti 3-D period, 0.05 ms of its 0.55).
   struct Uninitialized {};
   explicit Jet2(Uninitialized) : g(), h() {}
   static Jet2 Variable(double value, int index) {
@@ -89,35 +92,35 @@ double ValueOf(const Jet2<N>& x) {
 // ---- Jet1 arithmetic
 template <int N>
 Jet1<N> operator+(const Jet1<N>& a, const Jet1<N>& b) {
-  Jet1<N> r;
+  Jet1<N> r{typename Jet1<N>::Uninitialized{}};
   r.v = a.v + b.v;
   r.g = a.g + b.g;
   return r;
 }
 template <int N>
 Jet1<N> operator-(const Jet1<N>& a, const Jet1<N>& b) {
-  Jet1<N> r;
+  Jet1<N> r{typename Jet1<N>::Uninitialized{}};
   r.v = a.v - b.v;
   r.g = a.g - b.g;
   return r;
 }
 template <int N>
 Jet1<N> operator-(const Jet1<N>& a) {
-  Jet1<N> r;
+  Jet1<N> r{typename Jet1<N>::Uninitialized{}};
   r.v = -a.v;
   r.g = -a.g;
   return r;
 }
 template <int N>
 Jet1<N> operator*(const Jet1<N>& a, const Jet1<N>& b) {
-  Jet1<N> r;
+  Jet1<N> r{typename Jet1<N>::Uninitialized{}};
   r.v = a.v * b.v;
   r.g = a.g * b.v + b.g * a.v;
   return r;
 }
 template <int N>
 Jet1<N> operator/(const Jet1<N>& a, const Jet1<N>& b) {
-  Jet1<N> r;
+  Jet1<N> r{typename Jet1<N>::Uninitialized{}};
   r.v = a.v / b.v;
   r.g = (a.g - b.g * r.v) / b.v;
   return r;
@@ -142,7 +145,7 @@ Jet1<N> operator-(double b, const Jet1<N>& a) {
 }
 template <int N>
 Jet1<N> operator*(const Jet1<N>& a, double b) {
-  Jet1<N> r;
+  Jet1<N> r{typename Jet1<N>::Uninitialized{}};
   r.v = a.v * b;
   r.g = a.g * b;
   return r;
@@ -157,14 +160,14 @@ Jet1<N> operator/(const Jet1<N>& a, double b) {
 }
 template <int N>
 Jet1<N> sin(const Jet1<N>& a) {
-  Jet1<N> r;
+  Jet1<N> r{typename Jet1<N>::Uninitialized{}};
   r.v = std::sin(a.v);
   r.g = a.g * std::cos(a.v);
   return r;
 }
 template <int N>
 Jet1<N> cos(const Jet1<N>& a) {
-  Jet1<N> r;
+  Jet1<N> r{typename Jet1<N>::Uninitialized{}};
   r.v = std::cos(a.v);
   r.g = a.g * -std::sin(a.v);
   return r;
