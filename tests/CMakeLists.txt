@@ -35,8 +35,8 @@ auvsim_room_tests(engine_tests
   DIRS engine/plant engine/geometry engine/world engine/collision engine/record engine/sim
   LINK auvsim_engine auvsim_test_support)
 auvsim_room_tests(control_tests
-  DIRS control/gp control/gp_mpc control/models control/mpc control/obstacles control/planning
-       control/qp
+  DIRS control/gp control/gp_mpc control/linalg control/models control/mpc control/obstacles
+       control/planning control/qp
   LINK auvsim_control auvsim_test_support)
 auvsim_room_tests(render_tests DIRS render LINK auvsim_render auvsim_test_support)
 auvsim_room_tests(sweep_tests DIRS sweep LINK auvsim_sweep)

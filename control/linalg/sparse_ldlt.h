@@ -1,0 +1,126 @@
+#pragma once
+// A sparse symmetric-indefinite LDL^T factorization for the small KKT systems of Ipopt's MPC
+// problems (a few hundred to a few thousand rows): P A P^T = L D L^T with L unit lower
+// triangular and D block diagonal of 1x1 and 2x2 pivots, which gives the exact inertia.
+//
+// The pivot order is chosen once from the values of the first matrix (ChooseOrder): rows with a
+// negligible diagonal (KKT constraint rows) are paired with the coupled column of largest
+// magnitude into 2x2 pivots, and a minimum-degree order on the resulting blocks keeps the fill
+// low. Later factorizations of matrices with the same pattern reuse the order and its symbolic
+// structure, and test every pivot against the threshold `pivot_tolerance` (Duff-Reid: no entry
+// of L above 1/tolerance); a failed pivot delays its rows to the end of a new order for that
+// matrix, and when that fails too, the matrix is factored densely by LAPACK's Bunch-Kaufman
+// (dsytrf). A pivot numerically zero in the dense factorization reports the matrix singular.
+// Memory of the ordering is quadratic in the number of pivot blocks (bitset adjacency).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace auvsim::linalg {
+
+// A symmetric matrix's pattern as coordinate triplets, 0-based; an entry and its transpose
+// are the same entry, and repeated triplets are summed.
+struct SymmetricPattern {
+  int n = 0;
+  std::vector<int> rows, cols;
+};
+
+// Elimination order: position k eliminates original row perm[k]; pairs_with_next[k] != 0 makes
+// positions k and k+1 one 2x2 pivot.
+struct PivotOrder {
+  std::vector<int> perm;
+  std::vector<std::uint8_t> pairs_with_next;
+};
+
+enum class LdltStatus {
+  kOk,
+  kSingular,    // a pivot was numerically zero; the factor is not usable
+  kBadPattern,  // n < 1, or an index outside 0..n-1 (see SparseLdlt::Analyse)
+};
+
+struct LdltReport {
+  LdltStatus status = LdltStatus::kOk;
+  int negative_eigenvalues = 0;
+  int rank = 0;            // n when kOk; the numerically nonzero pivots when kSingular
+  bool reordered = false;  // the stored order failed a pivot test and was replaced
+  bool dense = false;      // the factor is the dense Bunch-Kaufman fallback
+};
+
+// The sparse factor as flat arrays, in the permuted numbering: block b covers positions
+// block_first[b] .. block_first[b+1]-1; below its diagonal block it has rows
+// rows[row_ptr[b] .. row_ptr[b+1]-1] (ascending) and values (column-major, one column per
+// position of the block) from values[value_ptr[b]]; d_inverse holds D_b^{-1} as (11, 21, 22).
+struct LdltFactorView {
+  int n = 0;
+  int blocks = 0;
+  const int* perm = nullptr;
+  const int* block_first = nullptr;
+  const int* row_ptr = nullptr;
+  const int* rows = nullptr;
+  const int* value_ptr = nullptr;
+  const double* values = nullptr;
+  const double* d_inverse = nullptr;
+};
+
+// Solves L D L^T (P x) = P b in place on `rhs` (length n); `work` has length n.
+void SolveWithFactor(const LdltFactorView& factor, double* rhs, double* work);
+// The dense fallback's solve: `factor` and `pivots` are dsytrf's output (lower, n x n).
+void SolveWithDenseFactor(int n, const double* factor, const int* pivots, double* rhs);
+
+class SparseLdlt {
+ public:
+  // Fixes the pattern. Returns kBadPattern (and keeps nothing) for n < 1, mismatched arrays or
+  // out-of-range indices; `bad_entries` then counts the out-of-range triplets.
+  LdltStatus Analyse(const SymmetricPattern& pattern, int* bad_entries = nullptr);
+  int n() const { return n_; }
+  int triplets() const { return static_cast<int>(entry_of_triplet_.size()); }
+
+  // Chooses a pivot order from `values` (one per triplet); rows in `delayed` go last.
+  PivotOrder ChooseOrder(std::span<const double> values, std::span<const int> delayed = {}) const;
+  // Uses `order` (a permutation of 0..n-1 with valid pairs, e.g. a stored ChooseOrder result)
+  // for the next factorizations; false if it is not one.
+  bool SetOrder(const PivotOrder& order);
+  // Forgets the order: the next Factorize chooses one from its values.
+  void ResetOrder() { order_ = {}; }
+  const PivotOrder& order() const { return order_; }
+  bool has_order() const { return !order_.perm.empty(); }
+
+  // Factors the matrix with `values` (one per triplet). Without an order, chooses one first.
+  LdltReport Factorize(std::span<const double> values, double pivot_tolerance);
+  // After a kOk Factorize: solves A x = b in place.
+  void Solve(std::span<double> rhs) const;
+
+  // The factor of the last kOk Factorize; `dense()` says which form it has.
+  bool dense() const { return dense_; }
+  LdltFactorView View() const;
+  const std::vector<double>& dense_factor() const { return dense_factor_; }
+  const std::vector<int>& dense_pivots() const { return dense_pivots_; }
+  // Sizes of the sparse factor's arrays for the current order (ints, doubles).
+  std::int64_t factor_ints() const;
+  std::int64_t factor_doubles() const;
+
+ private:
+  // The symbolic structure of `order_` into the members below.
+  void BuildSymbolic();
+  // Assembles `values` and eliminates; returns the first failing block or -1.
+  int NumericFactor(std::span<const double> values, double pivot_tolerance, int* negative);
+  LdltReport DenseFactor(std::span<const double> values);
+
+  int n_ = 0;
+  // Unique lower-triangle entries (row >= col) of the pattern, and the entry of each triplet.
+  std::vector<int> entry_row_, entry_col_, entry_of_triplet_;
+  PivotOrder order_;
+  // Symbolic structure of order_ (see LdltFactorView) and where each entry is assembled:
+  // slot >= 0 an index into values_, slot < 0 the diagonal block slot -1 - slot in d_.
+  std::vector<int> block_first_, block_of_, row_ptr_, rows_, value_ptr_, entry_slot_;
+  // For block J: the earlier blocks K with rows in J, and where those rows start in K.
+  std::vector<int> update_ptr_, update_block_, update_pos_;
+  std::vector<double> values_, d_, d_inverse_, work0_, work1_;
+  std::vector<double> row_scale_;  // largest entry of each row of the matrix being factored
+  bool dense_ = false;
+  std::vector<double> dense_factor_;
+  std::vector<int> dense_pivots_;
+};
+
+}  // namespace auvsim::linalg
