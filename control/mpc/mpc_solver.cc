@@ -8,6 +8,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "control/mpc/ipopt_linear_solver.h"
+
 namespace auvsim {
 namespace {
 
@@ -94,6 +96,7 @@ MpcSolver::MpcSolver(Ipopt::SmartPtr<MpcNlpBase> nlp, const IpoptSpec& o, MpcSol
   // One factorization per iteration unless the step is rejected (the MPC's KKT systems are
   // well conditioned near a warm start).
   opt.SetStringValue("fast_step_computation", "yes");
+  if (o.linear_solver == "ldlt") UseLdltLinearSolver(opt);
   if (app_->Initialize() != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("mpc: Ipopt failed to initialize");
   }

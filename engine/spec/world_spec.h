@@ -406,6 +406,9 @@ struct IpoptSpec {
   double tol = 1e-5;
   double acceptable_tol = 1e-3;
   int print_level = 0;
+  // Ipopt's linear solver: "mumps" (Debian's Ipopt), or "ldlt", our sparse LDL^T
+  // (control/linalg/sparse_ldlt.h) plugged in through Ipopt's MA27 interface.
+  std::string linear_solver = "mumps";
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -414,6 +417,7 @@ struct IpoptSpec {
     a->Visit("tol", &tol, check::Positive{});
     a->Visit("acceptable_tol", &acceptable_tol, check::Positive{});
     a->Visit("print_level", &print_level, check::InRange{0, 12});
+    a->Visit("linear_solver", &linear_solver, check::OneOf{"mumps", "ldlt"});
   }
 };
 
