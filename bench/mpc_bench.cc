@@ -7,7 +7,7 @@
 // (worlds/gp/track_spiral_feasible_gp_mpc.yaml: the spiral of the GP issue's headline, the same
 // plant and MPC configuration plus the world's residual GP, trained once outside the timing) next
 // to its MPC.
-//   build-*/mpc_bench --benchmark_counters_tabular=true [--profile]
+//   build-*/mpc_bench --benchmark_counters_tabular=true [--profile] [--linear_solver=mumps|ldlt]
 // Targets (issue 14): Ipopt horizontal p=15 <= 3 ms, 3-D p=10 <= 5 ms, 6-DOF p=20 <= 5 ms median,
 // closed loop >= 30x real time, GP-MPC <= 1.5x its MPC; sqp_rti horizontal <= 0.3 ms,
 // 3-D <= 0.5 ms, >= 300x real time.
@@ -21,6 +21,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "control/gp_mpc/gp_mpc_controller.h"
 #include "control/gp_mpc/gp_residual_model.h"
@@ -33,6 +34,9 @@ namespace auvsim {
 namespace {
 
 bool g_profile = false;  // --profile
+// --linear_solver=mumps|ldlt: controller.mpc.ipopt.linear_solver for every world (else the
+// world's own).
+std::string g_linear_solver;
 
 // The residual GP of a GP-MPC world, trained (or loaded) once per world: Google Benchmark runs
 // a benchmark once per repetition, and training is not what is measured.
@@ -48,8 +52,12 @@ std::shared_ptr<const ResidualGpSlot> CachedResidual(const std::string& world_fi
 // `with_gp`: the world is a GP-MPC one (controller.kind gp_mpc), run with its residual GP.
 void ClosedLoop(benchmark::State& state, const std::string& world_file, double seconds,
                 const std::string& solver, bool with_gp) {
-  const LoadedWorld loaded = LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/" + world_file,
-                                           {"controller.mpc.solver=" + solver});
+  std::vector<std::string> overrides = {"controller.mpc.solver=" + solver};
+  if (!g_linear_solver.empty()) {
+    overrides.push_back("controller.mpc.ipopt.linear_solver=" + g_linear_solver);
+  }
+  const LoadedWorld loaded =
+      LoadWorldFile(std::string(AUVSIM_SOURCE_DIR) + "/" + world_file, overrides);
   const World world = CompileWorld(loaded);
   const std::shared_ptr<const ResidualGpSlot> residual =
       with_gp ? CachedResidual(world_file, world) : nullptr;
@@ -120,6 +128,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--profile") == 0) {
       auvsim::g_profile = true;
+    } else if (std::strncmp(argv[i], "--linear_solver=", 16) == 0) {
+      auvsim::g_linear_solver = argv[i] + 16;
     } else {
       argv[kept++] = argv[i];
     }

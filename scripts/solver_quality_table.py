@@ -3,7 +3,7 @@
 
 usage: scripts/solver_quality_table.py [--auvsim build/auvsim] [--out runs/solver_quality]
                                        [--worlds paper showcase] [--only SUBSTRING] [--reuse]
-                                       [--jobs 2] [--update-readme]
+                                       [--jobs 2] [--update-readme] [--linear-solvers]
 
 Runs every world under worlds/<dir>/ for each --worlds dir (every paper and showcase world is an
 MPC world; headless, no render) twice: controller.mpc.solver=ipopt into OUT/ipopt/<world id>,
@@ -11,6 +11,9 @@ sqp_rti into OUT/sqp_rti/<world id>. Prints one markdown row per world: collisio
 reached, min hull clearance, time to goal and mean tracking error of both solvers, and the
 sqp_rti / ipopt ratios; a ratio outside [0.9, 1.1] is marked "!". A figure a world does not
 have (no obstacles, no goal, no reference) is "-".
+
+--linear-solvers compares Ipopt's two linear solvers instead
+(controller.mpc.ipopt.linear_solver=mumps into OUT/mumps/<world id>, ldlt into OUT/ldlt/...).
 
 --reuse keeps a run whose metrics.json exists. With --update-readme the table replaces the
 block between the SOLVER_QUALITY markers in README.md (the script fails if they are missing).
@@ -26,7 +29,9 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BEGIN = "<!-- SOLVER_QUALITY:BEGIN (scripts/solver_quality_table.py --update-readme) -->"
 END = "<!-- SOLVER_QUALITY:END -->"
-SOLVERS = ("ipopt", "sqp_rti")
+# What is compared: the key set, its reference value and the alternative.
+SOLVER_AXIS = ("controller.mpc.solver", ("ipopt", "sqp_rti"))
+LINEAR_SOLVER_AXIS = ("controller.mpc.ipopt.linear_solver", ("mumps", "ldlt"))
 TOLERANCE = 0.10  # issue 14: clearance and goal time within 10 % of Ipopt's
 
 
@@ -40,14 +45,14 @@ def world_ids(dirs, only):
                 yield wid
 
 
-def run(auvsim, wid, solver, out, reuse):
+def run(auvsim, wid, key, solver, out, reuse):
     folder = out / solver / wid
     metrics = folder / "metrics.json"
     if reuse and metrics.exists():
         return folder
     folder.parent.mkdir(parents=True, exist_ok=True)
     cmd = [auvsim, "run", str(ROOT / "worlds" / f"{wid}.yaml"), "--out", str(folder),
-           "--no-render", "--quiet", "--set", f"controller.mpc.solver={solver}"]
+           "--no-render", "--quiet", "--set", f"{key}={solver}"]
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
     return folder
 
@@ -76,14 +81,14 @@ def goal_cell(m):
     return "-" if g is None else ("yes" if g else "no")
 
 
-def table(rows):
-    head = ("| world | collisions ipopt / sqp_rti | goal ipopt / sqp_rti | "
-            "min clearance m ipopt / sqp_rti | ratio | goal time s ipopt / sqp_rti | ratio | "
-            "tracking error m ipopt / sqp_rti | ratio |")
+def table(rows, names):
+    pair = f"{names[0]} / {names[1]}"
+    head = (f"| world | collisions {pair} | goal {pair} | min clearance m {pair} | ratio | "
+            f"goal time s {pair} | ratio | tracking error m {pair} | ratio |")
     lines = [head, "|---|---|---|---|---|---|---|---|---|"]
     for wid, mi, ms in rows:
         if mi is None or ms is None:
-            lines.append(f"| `{wid}` | run failed: {'ipopt' if mi is None else 'sqp_rti'} "
+            lines.append(f"| `{wid}` | run failed: {names[0] if mi is None else names[1]} "
                          "| | | | | | | |")
             continue
         ci, cs = mi.get("min_clearance_m"), ms.get("min_clearance_m")
@@ -116,16 +121,21 @@ def main():
     ap.add_argument("--reuse", action="store_true")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--update-readme", action="store_true")
+    ap.add_argument("--linear-solvers", action="store_true")
     args = ap.parse_args()
+    key, names = LINEAR_SOLVER_AXIS if args.linear_solvers else SOLVER_AXIS
+    if args.update_readme and args.linear_solvers:
+        sys.exit("--update-readme holds the solver table only")
     out = pathlib.Path(args.out).resolve()
     auvsim = str(pathlib.Path(args.auvsim).resolve())
     wids = list(world_ids(args.worlds, args.only))
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(run, auvsim, w, s, out, args.reuse) for w in wids for s in SOLVERS]
+        futures = [pool.submit(run, auvsim, w, key, s, out, args.reuse) for w in wids
+                   for s in names]
         for f in futures:
             f.result()
-    rows = [(w, load(out / "ipopt" / w), load(out / "sqp_rti" / w)) for w in wids]
-    text = table(rows)
+    rows = [(w, load(out / names[0] / w), load(out / names[1] / w)) for w in wids]
+    text = table(rows, names)
     print(text)
     if args.update_readme:
         update_readme(text)
