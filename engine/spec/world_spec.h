@@ -408,7 +408,7 @@ struct IpoptSpec {
   int print_level = 0;
   // Ipopt's linear solver: "mumps" (Debian's Ipopt), or "ldlt", our sparse LDL^T
   // (control/linalg/sparse_ldlt.h) plugged in through Ipopt's MA27 interface.
-  std::string linear_solver = "mumps";
+  std::string linear_solver = "ldlt";
 
   template <class Archive>
   void Serialize(Archive* a) {
