@@ -620,16 +620,31 @@ class Iteration {
     }
   }
 
-  // Slacks at the start's row values (at least one), multipliers at mu0 / slack.
-  void InitSlacks(double mu0) {
+  // Cold (no start): slacks at the start point's row values (at least one), multipliers at
+  // mu0 / slack. Warm: each slack the larger of the start's and the row's value (where the row
+  // holds, the start is primal feasible), at least sqrt(warm_mu); each multiplier the start's,
+  // raised to make its product with the slack at least warm_mu * mu0.
+  void InitSlacks(double mu0, const QpStart* start, double warm_mu) {
+    const double slack_floor = std::sqrt(warm_mu);
+    const double product_floor = warm_mu * mu0;
     for (int k = 0; k <= n_; ++k) {
       Work& z = work_[k];
       z.t = -qp_.stages[k].d;
       z.t.noalias() += z.C * w_.x[k];
       z.t.noalias() += z.D * w_.u[k];
+      if (start) {
+        z.t = z.t.cwiseMax(start->slack[k]).cwiseMax(slack_floor);
+        w_.lambda[k] = start->lambda[k].cwiseMax(product_floor * z.t.cwiseInverse());
+        continue;
+      }
       z.t = z.t.cwiseMax(1.0);
       w_.lambda[k] = mu0 * z.t.cwiseInverse();
     }
+  }
+
+  void CopySlacks(std::vector<Eigen::VectorXd>* slack) const {
+    slack->resize(n_ + 1);
+    for (int k = 0; k <= n_; ++k) (*slack)[k] = work_[k].t;
   }
 
   double MaxLambda() const {
@@ -672,7 +687,9 @@ std::string NotConvexMessage(int stage) {
          " is not positive definite";
 }
 
-void ColdStart(const OcpQp& qp, OcpQpIterate* w) {
+// Inputs from the start (zero without one), states rolled out from x0, multipliers one (InitSlacks
+// sets them).
+void StartPoint(const OcpQp& qp, const QpStart* start, OcpQpIterate* w) {
   const int n = qp.horizon();
   w->x.resize(n + 1);
   w->u.resize(n + 1);
@@ -681,20 +698,25 @@ void ColdStart(const OcpQp& qp, OcpQpIterate* w) {
   w->x[0] = qp.x0;
   for (int k = 0; k <= n; ++k) {
     const OcpQpStage& s = qp.stages[k];
-    w->u[k].setZero(s.nu());
+    const bool given_inputs = start && !start->u.empty();
+    if (given_inputs) {
+      w->u[k] = start->u[k];
+    } else {
+      w->u[k].setZero(s.nu());
+    }
     w->pi[k].setZero(qp.x0.size());
     w->lambda[k].setOnes(s.rows());
     if (k < n) {
       w->x[k + 1] = s.b;
       w->x[k + 1].noalias() += s.A * w->x[k];
+      if (given_inputs) w->x[k + 1].noalias() += s.B * w->u[k];
     }
   }
 }
 
-// The interior-point iterations from the cold start in `it`'s iterate (left at the last finite
-// iterate); sets the status, iterations, residuals and message (not those of kMaxIterations).
 template <class Iteration>
-void Iterate(const OcpQp& qp, const RiccatiIpmOptions& options, Iteration& it, QpResult& result) {
+void IterateFromStart(const RiccatiIpmOptions& options, double scale, Iteration& it,
+                      QpResult& result) {
   // Convexity is decided on the cost alone: the barrier weights of the inequality rows add a
   // positive definite term that can hide a concave cost from the iterations' factorizations.
   const int concave_stage = it.Factorize(false);
@@ -703,11 +725,6 @@ void Iterate(const OcpQp& qp, const RiccatiIpmOptions& options, Iteration& it, Q
     result.message = NotConvexMessage(concave_stage);
     return;
   }
-  // The multipliers carry the units of the cost's gradient: starting them at the data's scale
-  // (slack times multiplier = scale on every row) instead of at one halved the iterations of the
-  // MPC's QPs, whose soft-constraint penalty makes active multipliers of that size.
-  const double scale = DataScale(qp);
-  it.InitSlacks(scale);
   const double tol = options.tolerance;
   result.status = QpStatus::kMaxIterations;
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
@@ -760,6 +777,21 @@ void Iterate(const OcpQp& qp, const RiccatiIpmOptions& options, Iteration& it, Q
   }
 }
 
+// The interior-point iterations from the start in `it`'s iterate (left at the last finite
+// iterate) and InitSlacks' slacks and multipliers; sets the status, iterations, residuals,
+// slacks and message (not those of kMaxIterations).
+template <class Iteration>
+void Iterate(const OcpQp& qp, const RiccatiIpmOptions& options, const QpStart* start, Iteration& it,
+             QpResult& result) {
+  // The multipliers carry the units of the cost's gradient: starting them at the data's scale
+  // (slack times multiplier = scale on every row) instead of at one halved the iterations of the
+  // MPC's QPs, whose soft-constraint penalty makes active multipliers of that size.
+  const double scale = DataScale(qp);
+  it.InitSlacks(scale, start, options.warm_start_mu);
+  IterateFromStart(options, scale, it, result);
+  it.CopySlacks(&result.slack);
+}
+
 // Which slacks each stage eliminates; returns how many inputs every dynamics stage keeps, or -1
 // when the stages keep different numbers.
 int FindAllSlacks(const OcpQp& qp, bool eliminate, RiccatiIpmWorkspace* workspace,
@@ -781,21 +813,46 @@ int FindAllSlacks(const OcpQp& qp, bool eliminate, RiccatiIpmWorkspace* workspac
 // The iterations with the first kernel size of kFixedRiccatiSizes from index I that matches
 // (states, kept inputs), or with run-time sized blocks.
 template <std::size_t I = 0>
-void IterateWithBlockSizes(const OcpQp& qp, const RiccatiIpmOptions& options, int states,
-                           int kept_inputs, RiccatiIpmWorkspace* workspace, QpResult& result) {
+void IterateWithBlockSizes(const OcpQp& qp, const RiccatiIpmOptions& options, const QpStart* start,
+                           int states, int kept_inputs, RiccatiIpmWorkspace* workspace,
+                           QpResult& result) {
   if constexpr (I < kFixedRiccatiSizes.size()) {
     constexpr RiccatiBlockSizes kSizes = kFixedRiccatiSizes[I];
     if (!options.fixed_size_kernels || states != kSizes.states || kept_inputs != kSizes.inputs) {
-      IterateWithBlockSizes<I + 1>(qp, options, states, kept_inputs, workspace, result);
+      IterateWithBlockSizes<I + 1>(qp, options, start, states, kept_inputs, workspace, result);
       return;
     }
     Iteration<kSizes.states, kSizes.inputs> it(qp, workspace);
     result.fixed_size_kernels = true;
-    Iterate(qp, options, it, result);
+    Iterate(qp, options, start, it, result);
   } else {
     Iteration<Eigen::Dynamic, Eigen::Dynamic> it(qp, workspace);
-    Iterate(qp, options, it, result);
+    Iterate(qp, options, start, it, result);
   }
+}
+
+// Empty when `start` fits the QP: a vector per stage of the QP's sizes, all entries finite.
+std::string ValidateQpStart(const OcpQp& qp, const QpStart& start) {
+  const size_t stages = qp.stages.size();
+  if ((!start.u.empty() && start.u.size() != stages) || start.slack.size() != stages ||
+      start.lambda.size() != stages) {
+    return "it has " + std::to_string(start.u.size()) + " input, " +
+           std::to_string(start.slack.size()) + " slack and " +
+           std::to_string(start.lambda.size()) + " multiplier stages for the QP's " +
+           std::to_string(stages);
+  }
+  for (size_t k = 0; k < stages; ++k) {
+    const OcpQpStage& s = qp.stages[k];
+    const std::string at = " at stage " + std::to_string(k);
+    if (!start.u.empty() && start.u[k].size() != s.nu()) return "input size" + at;
+    if (start.slack[k].size() != s.rows()) return "slack size" + at;
+    if (start.lambda[k].size() != s.rows()) return "multiplier size" + at;
+    if ((!start.u.empty() && !start.u[k].allFinite()) || !start.slack[k].allFinite() ||
+        !start.lambda[k].allFinite()) {
+      return "non-finite entry" + at;
+    }
+  }
+  return "";
 }
 
 }  // namespace
@@ -830,18 +887,40 @@ RiccatiIpm& RiccatiIpm::operator=(const RiccatiIpm& other) {
 
 RiccatiIpm::~RiccatiIpm() = default;
 
-QpResult RiccatiIpm::Solve(const OcpQp& qp) const {
+QpResult RiccatiIpm::Solve(const OcpQp& qp, const QpStart* start) const {
   QpResult result;
   result.message = ValidateOcpQp(qp);
   if (!result.message.empty()) {
     result.status = QpStatus::kInvalidInput;
     return result;
   }
-  OcpQpIterate& w = workspace_->iterate;
-  ColdStart(qp, &w);
+  if (start) {
+    result.warm_start = ValidateQpStart(qp, *start);
+    if (!result.warm_start.empty()) {
+      result.warm_start = "warm start rejected: " + result.warm_start;
+      start = nullptr;
+    }
+  }
   const int kept_inputs = FindAllSlacks(qp, options_.eliminate_slacks, workspace_.get(), &result);
-  IterateWithBlockSizes(qp, options_, static_cast<int>(qp.x0.size()), kept_inputs, workspace_.get(),
-                        result);
+  const int states = static_cast<int>(qp.x0.size());
+  OcpQpIterate& w = workspace_->iterate;
+  StartPoint(qp, start, &w);
+  IterateWithBlockSizes(qp, options_, start, states, kept_inputs, workspace_.get(), result);
+  result.warm_started = start != nullptr;
+  // A start far from the QP's solution (the problem moved: a new obstacle, a jump of the
+  // reference) can stall where the cold start, centred on the data's scale, does not. A status
+  // the start cannot cause (not convex: decided on the cost alone) is kept.
+  if (start && result.status != QpStatus::kSolved && result.status != QpStatus::kNotConvex) {
+    QpResult cold;
+    cold.eliminated_slacks = result.eliminated_slacks;
+    cold.warm_start = std::string("the warm solve ended ") + QpStatusName(result.status) +
+                      " after " + std::to_string(result.iterations) +
+                      " iterations; this is the cold start's solve";
+    StartPoint(qp, nullptr, &w);
+    IterateWithBlockSizes(qp, options_, nullptr, states, kept_inputs, workspace_.get(), cold);
+    cold.iterations += result.iterations;
+    result = std::move(cold);
+  }
   result.solution = w;
   if (result.status == QpStatus::kMaxIterations) {
     result.residuals = ComputeKktResiduals(qp, w);

@@ -16,6 +16,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "control/qp/ocp_qp.h"
 
@@ -57,6 +58,27 @@ struct RiccatiIpmOptions {
   // Use the compile-time sized kernels for the sizes of kFixedRiccatiSizes; false runs every
   // size on run-time sized blocks (the same iterates up to rounding: the reference of the tests).
   bool fixed_size_kernels = true;
+  // The safeguard of a warm start (QpStart), relative to the cold start's duality measure (the
+  // data's scale): every row's slack is raised to at least sqrt(warm_start_mu) and every
+  // multiplier so that its product with the slack is at least warm_start_mu times the scale. A
+  // start from a converged neighbouring QP has products near the tolerance, its active slacks and
+  // inactive multipliers near zero: as they are, the first steps would be cut short at the
+  // fraction to the boundary. 1e-5 took the fewest iterations on the MPC's recorded QPs of 1e-3,
+  // 1e-4, 1e-5, 1e-6 and 1e-8 (bench/qp_bench: within 0.4 iterations of each other from 1e-4 on).
+  double warm_start_mu = 1e-5;
+};
+
+// A start for the interior point, e.g. a neighbouring QP's solution (the previous control
+// period's): per stage the inputs (none: zero, as the cold start; the states are rolled out from
+// x0 under them) and per inequality row its slack and multiplier. Each slack is taken at least at
+// its row's value at the start point and both are raised to the safeguard
+// (RiccatiIpmOptions::warm_start_mu), zero or negative ones included. Sizes that do not match the
+// QP or non-finite entries reject the start: the solve runs from the cold start and says so in
+// QpResult::warm_start.
+struct QpStart {
+  std::vector<Eigen::VectorXd> u;       // stages 0..N (u_N empty), or none
+  std::vector<Eigen::VectorXd> slack;   // stages 0..N, one per row
+  std::vector<Eigen::VectorXd> lambda;  // stages 0..N, one per row
 };
 
 struct QpResult {
@@ -65,8 +87,14 @@ struct QpResult {
   int eliminated_slacks = 0;        // slack inputs kept out of the Riccati recursion, all stages
   bool fixed_size_kernels = false;  // the recursion ran on compile-time sized blocks
   OcpQpIterate solution;
+  std::vector<Eigen::VectorXd> slack;  // the inequality slacks of `solution`, stages 0..N
   KktResiduals residuals;
-  std::string message;  // for logs: what failed and where
+  // How a given QpStart went: empty when it was used and the warm solve converged (or none was
+  // given); otherwise why it was rejected, or that the warm solve failed and the result is the
+  // cold start's (`iterations` counts both solves then).
+  std::string warm_start;
+  bool warm_started = false;  // the result comes from the given start
+  std::string message;        // for logs: what failed and where
   bool ok() const { return status == QpStatus::kSolved; }
 };
 
@@ -87,7 +115,10 @@ class RiccatiIpm {
   // reused by the next solves (an MPC solves one QP of the same shape per control period), so
   // one solver must not run two solves at once. Virtual so that a caller can observe the QPs
   // another component solves with it (bench/qp_bench records the controller's).
-  virtual QpResult Solve(const OcpQp& qp) const;
+  // With a start (may be null): from it, safeguarded (see QpStart); a warm solve that ends in
+  // anything but kSolved, kNotConvex or kInvalidInput is repeated from the cold start.
+  QpResult Solve(const OcpQp& qp) const { return Solve(qp, nullptr); }
+  virtual QpResult Solve(const OcpQp& qp, const QpStart* start) const;
   const RiccatiIpmOptions& options() const { return options_; }
 
  private:

@@ -443,6 +443,123 @@ TEST(RiccatiIpm, EqualityOnlyQpMatchesTheDenseKktSolveInOneNewtonStep) {
   EXPECT_LE(d, 1e-10);
 }
 
+// `qp` with its gradients and row offsets moved by up to `size` (relative to one): the next
+// control period's QP, for a warm start from this one's solution.
+OcpQp Neighbour(const OcpQp& qp, unsigned seed, double size) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-size, size);
+  OcpQp out = qp;
+  for (OcpQpStage& s : out.stages) {
+    for (double& v : s.q) v += uni(rng);
+    for (double& v : s.r) v += uni(rng);
+    for (double& v : s.d) v += uni(rng);
+  }
+  return out;
+}
+
+QpStart StartFrom(const QpResult& r) { return QpStart{{}, r.slack, r.solution.lambda}; }
+
+// Iterations over random QPs of three shapes, cold and warm from a neighbour's solution (the
+// neighbour's data moved by `distance`), and warm from each QP's own solution; each warm solve
+// reaches the cold one's solution.
+struct WarmStartIterations {
+  int cold = 0, warm = 0, own = 0;
+};
+WarmStartIterations SolveFromNeighbours(double distance) {
+  struct Shape {
+    int nx, nu, horizon, slacks;
+  };
+  WarmStartIterations out;
+  for (const Shape& shape : {Shape{4, 2, 10, 0}, Shape{6, 2, 15, 2}, Shape{8, 3, 20, 1}}) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      SCOPED_TRACE("nx " + std::to_string(shape.nx) + " seed " + std::to_string(seed));
+      const OcpQp previous = RandomQp(seed, shape.nx, shape.nu, shape.horizon, shape.slacks);
+      const OcpQp qp = Neighbour(previous, 100 + seed, distance);
+      const RiccatiIpm solver;
+      const QpResult before = solver.Solve(previous);
+      const QpResult cold = solver.Solve(qp);
+      EXPECT_TRUE(before.ok() && cold.ok()) << before.message << cold.message;
+      if (!before.ok() || !cold.ok()) continue;
+      const QpStart start = StartFrom(before);
+      const QpResult warm = solver.Solve(qp, &start);
+      EXPECT_TRUE(warm.ok()) << warm.message << " " << warm.warm_start;
+      EXPECT_TRUE(warm.warm_started) << warm.warm_start;
+      EXPECT_TRUE(warm.warm_start.empty()) << warm.warm_start;
+      EXPECT_LE(PrimalDistance(warm.solution, cold.solution), 1e-7);
+      EXPECT_LE(ComputeKktResiduals(qp, warm.solution).Max(), 1e-8);
+      // From the QP's own solution only the safeguard's duality measure is left to reduce.
+      const QpStart own = StartFrom(cold);
+      const QpResult again = solver.Solve(qp, &own);
+      EXPECT_TRUE(again.ok()) << again.message;
+      EXPECT_LE(PrimalDistance(again.solution, cold.solution), 1e-7);
+      out.cold += cold.iterations;
+      out.warm += warm.iterations;
+      out.own += again.iterations;
+    }
+  }
+  return out;
+}
+
+// Measured (12 QPs): data moved by 0.01, cold 120, warm 81, own 55 iterations; by 0.05, cold
+// 125, warm 112: the saving shrinks as the neighbour moves away.
+TEST(RiccatiIpm, WarmStartFromANeighbouringQpsSolutionReachesTheSameSolutionInFewerIterations) {
+  const WarmStartIterations near = SolveFromNeighbours(0.01);
+  EXPECT_LT(near.warm, 0.8 * near.cold) << "warm " << near.warm << " cold " << near.cold;
+  EXPECT_LT(near.own, 0.5 * near.cold) << "own " << near.own << " cold " << near.cold;
+  const WarmStartIterations farther = SolveFromNeighbours(0.05);
+  EXPECT_LT(farther.warm, farther.cold) << "warm " << farther.warm << " cold " << farther.cold;
+}
+
+TEST(RiccatiIpm, BadWarmStartsAreSafeguardedOrRejectedAndNeverGiveNaN) {
+  const OcpQp qp = RandomQp(7, 6, 2, 12, 2);
+  const RiccatiIpm solver;
+  const QpResult cold = solver.Solve(qp);
+  ASSERT_TRUE(cold.ok()) << cold.message;
+  auto expect_solved = [&](const QpStart& start, bool used, const std::string& why) {
+    const QpResult r = solver.Solve(qp, &start);
+    EXPECT_TRUE(r.ok()) << QpStatusName(r.status) << ": " << r.message;
+    EXPECT_EQ(r.warm_started, used);
+    EXPECT_NE(r.warm_start.find(why), std::string::npos) << r.warm_start;
+    EXPECT_TRUE(AllFinite(r.solution));
+    EXPECT_LE(PrimalDistance(r.solution, cold.solution), 1e-7);
+    EXPECT_LE(ComputeKktResiduals(qp, r.solution).Max(), 1e-8);
+  };
+  const QpStart good = StartFrom(cold);
+  // Safeguarded: zero slacks and multipliers, negative ones, multipliers far too large.
+  QpStart zero = good, negative = good, huge = good;
+  for (size_t k = 0; k < good.slack.size(); ++k) {
+    zero.slack[k].setZero();
+    zero.lambda[k].setZero();
+    negative.slack[k].setConstant(-1.0);
+    negative.lambda[k].setConstant(-5.0);
+    huge.lambda[k].setConstant(1e12);
+  }
+  expect_solved(zero, true, "");
+  expect_solved(negative, true, "");
+  {
+    // Multipliers 1e12: the warm solve may stall (then the cold start's solve is returned, and
+    // says so); either way the solution is the QP's.
+    const QpResult r = solver.Solve(qp, &huge);
+    EXPECT_TRUE(r.ok()) << QpStatusName(r.status) << ": " << r.message;
+    EXPECT_EQ(r.warm_started, r.warm_start.empty()) << r.warm_start;
+    EXPECT_TRUE(AllFinite(r.solution));
+    EXPECT_LE(PrimalDistance(r.solution, cold.solution), 1e-7);
+  }
+  // Rejected with the reason: the solve runs from the cold start.
+  QpStart short_slack = good;
+  short_slack.slack[2].conservativeResize(short_slack.slack[2].size() - 1);
+  expect_solved(short_slack, false, "warm start rejected: slack size at stage 2");
+  QpStart few_stages = good;
+  few_stages.lambda.pop_back();
+  expect_solved(few_stages, false, "multiplier stages for the QP's 13");
+  QpStart wrong_inputs = good;
+  wrong_inputs.u.assign(qp.stages.size(), Eigen::VectorXd::Zero(1));
+  expect_solved(wrong_inputs, false, "input size at stage 0");
+  QpStart not_finite = good;
+  not_finite.lambda[1][0] = std::numeric_limits<double>::quiet_NaN();
+  expect_solved(not_finite, false, "non-finite entry at stage 1");
+}
+
 TEST(RiccatiIpm, ContradictoryBoundsAreReportedInfeasibleWithFiniteIterates) {
   OcpQp qp = RandomQp(3, 4, 2, 6, 0);
   // u_0[0] >= 0.5 and u_0[0] <= -0.5 at stage 2.
