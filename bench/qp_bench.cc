@@ -4,7 +4,10 @@
 // Reports per solve: mean and median wall time (us), interior-point iterations, time per
 // iteration, heap allocations, and the QP's shape (state size, inputs and rows of stage 0,
 // inputs left in the Riccati recursion after the slack elimination). BM_Qp/*/unreduced runs
-// the recursion over every input (RiccatiIpmOptions::eliminate_slacks false).
+// the recursion over every input (RiccatiIpmOptions::eliminate_slacks false). /warm solves each
+// QP from the start the controller gave it (the previous period's solution, shifted; the cold
+// start where it gave none), /cold from the cold start; `warm` counts the QPs that had a start,
+// `cold_retries` those whose warm solve failed and was repeated cold.
 //   build-*/qp_bench --benchmark_counters_tabular=true
 
 #include <benchmark/benchmark.h>
@@ -13,6 +16,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,20 +60,21 @@ namespace {
 struct RecordedQps {
   RiccatiIpmOptions options;
   std::vector<OcpQp> qps;
+  std::vector<std::optional<QpStart>> starts;  // per QP
 };
 
 // Solves as the controller's solver does, keeping a copy of each QP.
 class RecordingIpm final : public RiccatiIpm {
  public:
-  RecordingIpm(RiccatiIpmOptions options, std::vector<OcpQp>* sink)
-      : RiccatiIpm(options), sink_(sink) {}
-  QpResult Solve(const OcpQp& qp) const override {
-    sink_->push_back(qp);
-    return RiccatiIpm::Solve(qp);
+  RecordingIpm(RiccatiIpmOptions options, RecordedQps* sink) : RiccatiIpm(options), sink_(sink) {}
+  QpResult Solve(const OcpQp& qp, const QpStart* start) const override {
+    sink_->qps.push_back(qp);
+    sink_->starts.push_back(start ? std::optional<QpStart>(*start) : std::nullopt);
+    return RiccatiIpm::Solve(qp, start);
   }
 
  private:
-  std::vector<OcpQp>* sink_;
+  RecordedQps* sink_;
 };
 
 // The nominal MPC NLP, its SQP steps solved by a RecordingIpm with the controller's options.
@@ -98,7 +103,7 @@ class RecordingNlp final : public MpcNlpBase {
   void ForgetSolution() override { inner_->ForgetSolution(); }
   SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) override {
     sink_->options = qp_solver.options();
-    const RecordingIpm recording(qp_solver.options(), &sink_->qps);
+    const RecordingIpm recording(qp_solver.options(), sink_);
     return inner_->SqpStep(recording);
   }
   // The SQP path never runs Ipopt on the NLP; these forward for completeness of the TNLP.
@@ -178,23 +183,29 @@ int DynamicInputs(const OcpQpStage& s) {
   return n;
 }
 
-void SolveRecorded(benchmark::State& state, const RecordedQps* recorded, bool eliminate) {
+void SolveRecorded(benchmark::State& state, const RecordedQps* recorded, bool eliminate,
+                   bool warm) {
   const std::vector<OcpQp>* qps = &recorded->qps;
   RiccatiIpmOptions options = recorded->options;  // the controller's
   options.eliminate_slacks = eliminate;
   const RiccatiIpm solver(options);
   std::vector<double> solve_us;
-  long iterations = 0, solves = 0, allocations = 0, failures = 0;
+  long iterations = 0, solves = 0, allocations = 0, failures = 0, started = 0, retries = 0;
   for (auto _ : state) {
-    for (const OcpQp& qp : *qps) {
+    for (size_t i = 0; i < qps->size(); ++i) {
+      const OcpQp& qp = (*qps)[i];
+      const std::optional<QpStart>& qp_start = recorded->starts[i];
+      const QpStart* given = warm && qp_start ? &*qp_start : nullptr;
       const long allocations_before = g_allocations.load(std::memory_order_relaxed);
       const auto start = std::chrono::steady_clock::now();
-      const QpResult r = solver.Solve(qp);
+      const QpResult r = solver.Solve(qp, given);
       const auto end = std::chrono::steady_clock::now();
       allocations += g_allocations.load(std::memory_order_relaxed) - allocations_before;
       solve_us.push_back(std::chrono::duration<double, std::micro>(end - start).count());
       iterations += r.iterations;
       failures += !r.ok();
+      started += given != nullptr;
+      retries += given && !r.warm_started;
       ++solves;
       benchmark::DoNotOptimize(r.solution.x.back().data());
     }
@@ -214,6 +225,8 @@ void SolveRecorded(benchmark::State& state, const RecordedQps* recorded, bool el
   state.counters["us_per_iteration"] = total_us / iterations;
   state.counters["allocations"] = static_cast<double>(allocations) / solves;
   state.counters["failures"] = static_cast<double>(failures) / (solves / qps->size());
+  state.counters["warm"] = static_cast<double>(started) / (solves / qps->size());
+  state.counters["cold_retries"] = static_cast<double>(retries) / (solves / qps->size());
 }
 
 void RegisterQpBenchmarks() {
@@ -221,12 +234,14 @@ void RegisterQpBenchmarks() {
   recorded.reserve(std::size(kCases));
   for (const Case& c : kCases) {
     recorded.push_back(RecordQps(c.world, c.seconds));
-    for (const bool eliminate : {true, false}) {
-      const std::string name =
-          std::string("BM_Qp/") + c.name + (eliminate ? "/eliminated" : "/unreduced");
-      benchmark::RegisterBenchmark(name.c_str(), SolveRecorded, &recorded.back(), eliminate)
-          ->Unit(benchmark::kMillisecond)
-          ->MinTime(2.0);
+    for (const bool warm : {false, true}) {
+      for (const bool eliminate : {true, false}) {
+        const std::string name = std::string("BM_Qp/") + c.name + (warm ? "/warm" : "/cold") +
+                                 (eliminate ? "/eliminated" : "/unreduced");
+        benchmark::RegisterBenchmark(name.c_str(), SolveRecorded, &recorded.back(), eliminate, warm)
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(2.0);
+      }
     }
   }
 }

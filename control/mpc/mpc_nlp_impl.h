@@ -92,7 +92,10 @@ class MpcNlp final : public MpcNlpBase {
   bool LastSolveSucceeded() const override { return last_ok_; }
   bool LastSolveInexact() const override { return last_inexact_; }
   Ipopt::SolverReturn LastStatus() const override { return last_status_; }
-  void ForgetSolution() override { has_solution_ = false; }
+  void ForgetSolution() override {
+    has_solution_ = false;
+    qp_rows_.valid = false;
+  }
 
   Eigen::VectorXd SolutionInput(int k) const override {
     k = std::clamp(k, 0, p_ - 1);
@@ -132,15 +135,19 @@ class MpcNlp final : public MpcNlpBase {
       return true;
     }
     Rollout();
+    qp_rows_.valid = false;  // the rollout is no neighbour of the last QP's point
     return false;
   }
 
   SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) override {
     SqpStepOutcome out;
-    const QpResult r = qp_solver.Solve(LinearizedQp());
+    const OcpQp& qp = LinearizedQp();
+    const QpResult r = qp_solver.Solve(qp, qp_rows_.valid ? &QpStartFromLastSolution(qp) : nullptr);
     out.qp_iterations = r.iterations;
     out.status = QpStatusName(r.status);
     if (!r.message.empty()) out.status += ": " + r.message;
+    if (!r.warm_start.empty()) out.status += " (" + r.warm_start + ")";
+    KeepQpRows(r);
     last_ok_ = r.ok();
     last_inexact_ = !r.ok() && IsFeasibleStep(r);
     last_status_ = r.ok()          ? Ipopt::SUCCESS
@@ -704,6 +711,7 @@ class MpcNlp final : public MpcNlpBase {
     OcpQp& qp = linearized_qp_;
     qp.x0.setZero(kNxAug);
     qp.stages.resize(p_ + 1);
+    qp_row_meanings_.resize(p_ + 1);
     int bound_rows = 0;  // the finite state bounds' rows (stages 1..p)
     for (int i = 0; i < kNx; ++i) {
       bound_rows += std::isfinite(StateLower(i)) + std::isfinite(StateUpper(i));
@@ -721,6 +729,8 @@ class MpcNlp final : public MpcNlpBase {
           (k > 0 ? bound_rows : 0) + (last ? 0 : 2 * kNu + ns + enabled * balls_ + 2 * nsoft);
       OcpQpStage& st = qp.stages[k];
       st.SetZero(kNxAug, nv, rows, last);
+      std::vector<int>& meaning = qp_row_meanings_[k];
+      meaning.resize(rows);
       const double* x = &z_[X(k)];
       int row = 0;
       if (k > 0) {
@@ -731,10 +741,12 @@ class MpcNlp final : public MpcNlpBase {
           const double lo = StateLower(i);
           const double hi = StateUpper(i);
           if (std::isfinite(lo)) {
+            meaning[row] = MeaningOfStateBound(i, false);
             st.C(row, i) = 1.0;
             st.d[row++] = lo - x[i];
           }
           if (std::isfinite(hi)) {
+            meaning[row] = MeaningOfStateBound(i, true);
             st.C(row, i) = -1.0;
             st.d[row++] = x[i] - hi;
           }
@@ -767,14 +779,17 @@ class MpcNlp final : public MpcNlpBase {
             st.q[kNx + i] -= 2.0 * config_.S[i] * du;
             st.S(i, kNx + i) = -2.0 * config_.S[i];
           }
+          meaning[row] = MeaningOfInputBound(i, false);
           st.D(row, i) = 1.0;
           st.d[row++] = config_.input_min[i] - u[i];
+          meaning[row] = MeaningOfInputBound(i, true);
           st.D(row, i) = -1.0;
           st.d[row++] = u[i] - config_.input_max[i];
         }
         for (int s = 0; s < ns; ++s) {
           st.R(kNu + s, kNu + s) = 2.0 * config_.slack_penalty;
           st.r[kNu + s] = config_.slack_penalty;
+          meaning[row] = MeaningOfObstacleSlack(s);
           st.D(row, kNu + s) = 1.0;
           st.d[row++] = 0.0;
         }
@@ -790,6 +805,7 @@ class MpcNlp final : public MpcNlpBase {
               g_now[Model::kPose[q]] = now.g[q];
             }
             const int s = j * balls_ + b;
+            meaning[row] = MeaningOfObstacle(s);
             st.C.row(row).template head<kNx>() =
                 g_next * J.template leftCols<kNx>() - decay * g_now;
             st.D.row(row).template head<kNu>() = g_next * J.template rightCols<kNu>();
@@ -797,7 +813,7 @@ class MpcNlp final : public MpcNlpBase {
             st.d[row++] = -(next.v + g_next.dot(st.b.template head<kNx>()) - decay * now.v);
           }
         }
-        AddSoftRows(k, J, &st, &row);
+        AddSoftRows(k, J, &st, &meaning, &row);
       }
       if (row != rows) throw std::logic_error("LinearizedQp: stage rows miscounted");
     }
@@ -807,13 +823,14 @@ class MpcNlp final : public MpcNlpBase {
   // Stage k's part of LinearizedQp for the soft state rows of stage k + 1: c(x_{k+1}) + s >= 0
   // linearized through the dynamics (Jacobian J, defect st->b), and s >= 0 with its penalty.
   void AddSoftRows(int k, const Eigen::Matrix<double, kNx, kNb>& J, OcpQpStage* st,
-                   int* row) const {
+                   std::vector<int>* meaning, int* row) const {
     const int first = kNu + rows_per_stage_;
     const double* next = &z_[X(k + 1)];
     for (int r = 0; r < soft_.size(); ++r) {
       const int v = first + r;
       st->R(v, v) = 2.0 * soft_.Penalty(r);
       st->r[v] = soft_.Penalty(r);
+      (*meaning)[*row] = MeaningOfSoftSlack(r);
       st->D(*row, v) = 1.0;
       st->d[(*row)++] = 0.0;
       const std::vector<int>& states = soft_.States(r);
@@ -821,11 +838,87 @@ class MpcNlp final : public MpcNlpBase {
       soft_.Gradient(r, next, gradient);
       Eigen::Matrix<double, 1, kNx> g = Eigen::Matrix<double, 1, kNx>::Zero();
       for (size_t a = 0; a < states.size(); ++a) g[states[a]] = gradient[a];
+      (*meaning)[*row] = MeaningOfSoftRow(r);
       st->C.row(*row).template head<kNx>() = g * J.template leftCols<kNx>();
       st->D.row(*row).template head<kNu>() = g * J.template rightCols<kNu>();
       st->D(*row, v) = 1.0;
       st->d[(*row)++] = -(soft_.Value(r, next, par_.x0) + g.dot(st->b.template head<kNx>()));
     }
+  }
+
+  // What a row of the SQP's QP constrains, the same at every stage (LinearizedQp writes one per
+  // row, in qp_row_meanings_): a state's lower or upper bound, an input's, an obstacle slack's
+  // s >= 0 or its obstacle row (slot j, ball b: s = j balls + b), a soft state row's slack or the
+  // row itself. The rows present differ by stage (none of the state bounds at stage 0, only
+  // those at stage p) and with the enabled obstacle slots, which change between periods: the
+  // next QP's start finds a row's slack and multiplier by its meaning, not by its position.
+  static int MeaningOfStateBound(int i, bool upper) { return (upper ? kNx : 0) + i; }
+  static int MeaningOfInputBound(int i, bool upper) { return 2 * kNx + (upper ? kNu : 0) + i; }
+  int MeaningOfObstacleSlack(int s) const { return 2 * kNb + s; }
+  int MeaningOfObstacle(int s) const { return 2 * kNb + rows_per_stage_ + s; }
+  int MeaningOfSoftSlack(int r) const { return 2 * kNb + 2 * rows_per_stage_ + r; }
+  int MeaningOfSoftRow(int r) const { return 2 * kNb + 2 * rows_per_stage_ + soft_.size() + r; }
+  int Meanings() const { return 2 * kNb + 2 * rows_per_stage_ + 2 * soft_.size(); }
+  // The obstacle slot of an obstacle slack's or obstacle row's meaning, -1 for other rows.
+  int SlotOf(int meaning) const {
+    const int s = meaning - 2 * kNb;
+    if (s < 0 || s >= 2 * rows_per_stage_) return -1;
+    return (s % rows_per_stage_) / balls_;
+  }
+
+  // Keeps a converged QP's slacks and multipliers, each stage's rows indexed by meaning, for the
+  // next QP's start; anything else leaves the next QP to the cold start (an inexact step's
+  // multipliers are not converged, see SqpStep).
+  void KeepQpRows(const QpResult& r) {
+    qp_rows_.valid = r.ok();
+    if (!qp_rows_.valid) return;
+    const int meanings = Meanings();
+    qp_rows_.row.assign((p_ + 1) * meanings, -1);
+    qp_rows_.slack = r.slack;
+    qp_rows_.lambda = r.solution.lambda;
+    for (int k = 0; k <= p_; ++k) {
+      const std::vector<int>& meaning = qp_row_meanings_[k];
+      for (int i = 0; i < static_cast<int>(meaning.size()); ++i) {
+        qp_rows_.row[k * meanings + meaning[i]] = i;
+      }
+    }
+    qp_rows_.slot_ids = par_.slot_ids;
+  }
+
+  // The start of `qp` from the kept QP: each row's slack and multiplier from the kept QP's row
+  // of the same meaning at the same stage (obstacle rows only while their slot holds the same
+  // obstacle; rows without one start at zero, which the solver's safeguard lifts), the steps at
+  // zero. Not shifted one stage with the NLP's variables: on the QPs of mpc_bench's closed loops
+  // (bench/qp_bench, warm) the stage-aligned start took 8.2 / 10.2 / 4.8 interior-point
+  // iterations per horizontal / 3-D / 6-DOF QP, the shifted one 11.6 / 11.8 / 5.1 and the cold
+  // start 11.3 / 10.7 / 8.7: under one SQP step per period the rows' activity follows the stage
+  // of the horizon (the turn begins at its first stages in every plan) more than the time.
+  const QpStart& QpStartFromLastSolution(const OcpQp& qp) {
+    const int meanings = Meanings();
+    QpStart& start = qp_start_;
+    start.slack.resize(p_ + 1);
+    start.lambda.resize(p_ + 1);
+    auto same_slot = [&](int j) {
+      return j < static_cast<int>(par_.slot_ids.size()) &&
+             j < static_cast<int>(qp_rows_.slot_ids.size()) &&
+             par_.slot_ids[j] == qp_rows_.slot_ids[j];
+    };
+    for (int k = 0; k <= p_; ++k) {
+      const OcpQpStage& st = qp.stages[k];
+      start.slack[k].setZero(st.rows());
+      start.lambda[k].setZero(st.rows());
+      const std::vector<int>& meaning = qp_row_meanings_[k];
+      for (int i = 0; i < st.rows(); ++i) {
+        const int m = meaning[i];
+        const int slot = SlotOf(m);
+        if (slot >= 0 && !same_slot(slot)) continue;
+        const int from = qp_rows_.row[k * meanings + m];
+        if (from < 0) continue;
+        start.slack[k][i] = qp_rows_.slack[k][from];
+        start.lambda[k][i] = qp_rows_.lambda[k][from];
+      }
+    }
+    return start;
   }
 
   void SetInitialState() {
@@ -929,7 +1022,17 @@ class MpcNlp final : public MpcNlpBase {
   std::vector<double> z_, zl_, zu_, lambda_;                // next starting point
   std::vector<double> sol_, sol_zl_, sol_zu_, sol_lambda_;  // last successful solution
   std::vector<int> sol_slot_ids_;
-  OcpQp linearized_qp_;  // the last SQP step's QP (LinearizedQp)
+  OcpQp linearized_qp_;                            // the last SQP step's QP (LinearizedQp)
+  std::vector<std::vector<int>> qp_row_meanings_;  // of linearized_qp_'s rows, per stage
+  // The last converged QP's slacks and multipliers (KeepQpRows): row[k * Meanings() + meaning]
+  // is the row of that meaning at stage k, -1 when the stage has none.
+  struct QpRows {
+    bool valid = false;
+    std::vector<int> row;
+    std::vector<Eigen::VectorXd> slack, lambda;
+    std::vector<int> slot_ids;
+  } qp_rows_;
+  QpStart qp_start_;  // the storage of QpStartFromLastSolution
   // The callbacks' per-point cache (UsePoint).
   std::vector<double> cached_point_;  // empty: nothing cached
   bool steps_ready_ = false;
