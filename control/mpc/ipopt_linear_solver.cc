@@ -63,6 +63,22 @@ CachedPattern* FindOrAnalyse(int n, int nz, const int* irn, const int* icn, int*
   return &cache.front();
 }
 
+// The cached pattern of MA27AD's and MA27BD's arguments, or null with INFO(1) (and INFO(2))
+// set as MA27 reports bad arguments: -1 for N < 1, -2 for NZ < 0, 1 for out-of-range entries.
+CachedPattern* PatternOfArguments(int n, int nz, const int* irn, const int* icn, int* info) {
+  if (n < 1 || nz < 0) {
+    info[0] = n < 1 ? -1 : -2;
+    return nullptr;
+  }
+  int bad = 0;
+  CachedPattern* entry = FindOrAnalyse(n, nz, irn, icn, &bad);
+  if (entry == nullptr) {
+    info[0] = 1;
+    info[1] = bad;
+  }
+  return entry;
+}
+
 bool SameOrder(const PivotOrder& order, const int* ikeep, int n) {
   if (static_cast<int>(order.perm.size()) != n) return false;
   for (int k = 0; k < n; ++k) {
@@ -94,21 +110,8 @@ void Ma27Ad(int* n, int* nz, const int* irn, const int* icn, int* /*iw*/, int* /
   std::fill(info, info + 20, 0);
   *ops = 0.0;
   *nsteps = 1;
-  if (*n < 1) {
-    info[0] = -1;
-    return;
-  }
-  if (*nz < 0) {
-    info[0] = -2;
-    return;
-  }
-  int bad = 0;
-  CachedPattern* entry = FindOrAnalyse(*n, *nz, irn, icn, &bad);
-  if (entry == nullptr) {
-    info[0] = 1;
-    info[1] = bad;
-    return;
-  }
+  CachedPattern* entry = PatternOfArguments(*n, *nz, irn, icn, info);
+  if (entry == nullptr) return;
   SparseLdlt& solver = entry->solver;
   const std::vector<double> unit(*nz, 1.0);
   solver.SetOrder(solver.ChooseOrder(unit));
@@ -124,17 +127,8 @@ void Ma27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la,
             int* info) {
   std::fill(info, info + 20, 0);
   *maxfrt = *n;  // MA27CD's W: the solve's work vector
-  if (*n < 1 || *nz < 0) {
-    info[0] = *n < 1 ? -1 : -2;
-    return;
-  }
-  int bad = 0;
-  CachedPattern* entry = FindOrAnalyse(*n, *nz, irn, icn, &bad);
-  if (entry == nullptr) {
-    info[0] = 1;
-    info[1] = bad;
-    return;
-  }
+  CachedPattern* entry = PatternOfArguments(*n, *nz, irn, icn, info);
+  if (entry == nullptr) return;
   SparseLdlt& solver = entry->solver;
   if (ikeep[2 * *n] != kOrderStored) {
     solver.ResetOrder();
