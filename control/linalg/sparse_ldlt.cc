@@ -24,8 +24,11 @@ constexpr double kSmallDiagonal = 1e-3;
 // A pivot is numerically zero below this fraction of its rows' largest entries (a 2x2 pivot:
 // its determinant below it times the product of both rows' largest entries).
 constexpr double kZeroPivot = 1e-13;
-// Reorders tried after a failed pivot before the dense fallback.
+// Reorders tried after a failed pivot before the rows from it on are factored densely.
 constexpr int kReorderAttempts = 2;
+// A failed pivot with at most this many rows from it to the end: those rows' Schur complement
+// is factored densely at once, which costs less than a new order (a few tens of microseconds).
+constexpr int kDenseTailRows = 64;
 
 struct TwoByTwo {
   double d11, d21, d22;
@@ -138,6 +141,12 @@ void SolveWithFactor(const LdltFactorView& f, double* rhs, double* work) {
       work[first + 1] = inv[1] * x0 + inv[2] * x1;
     }
   }
+  if (f.tail > 0) {
+    const int one = 1;
+    int info = 0;
+    dsytrs_("L", &f.tail, &one, f.tail_factor, &f.tail, f.tail_pivots, work + f.n - f.tail, &f.tail,
+            &info, 1);
+  }
   for (int b = f.blocks - 1; b >= 0; --b) {
     const int first = f.block_first[b], size = f.block_first[b + 1] - first;
     const int begin = f.row_ptr[b], m = f.row_ptr[b + 1] - begin;
@@ -150,12 +159,6 @@ void SolveWithFactor(const LdltFactorView& f, double* rhs, double* work) {
     }
   }
   for (int k = 0; k < f.n; ++k) rhs[f.perm[k]] = work[k];
-}
-
-void SolveWithDenseFactor(int n, const double* factor, const int* pivots, double* rhs) {
-  const int one = 1;
-  int info = 0;
-  dsytrs_("L", &n, &one, factor, &n, pivots, rhs, &n, &info, 1);
 }
 
 LdltStatus SparseLdlt::Analyse(const SymmetricPattern& pattern, int* bad_entries) {
@@ -395,6 +398,9 @@ void SparseLdlt::BuildSymbolic() {
   d_inverse_.assign(3 * blocks, 0.0);
   work0_.assign(n_, 0.0);
   work1_.assign(n_, 0.0);
+  sparse_blocks_ = blocks;
+  tail_factor_.clear();
+  tail_pivots_.clear();
 }
 
 int SparseLdlt::NumericFactor(std::span<const double> values, double u, int* negative) {
@@ -408,151 +414,181 @@ int SparseLdlt::NumericFactor(std::span<const double> values, double u, int* neg
       d_[-1 - slot] += values[t];
     }
   }
-  double* w0 = work0_.data();
-  double* w1 = work1_.data();
   const int blocks = static_cast<int>(block_first_.size()) - 1;
   *negative = 0;
   for (int j = 0; j < blocks; ++j) {
-    const int first = block_first_[j], size = block_first_[j + 1] - first;
-    const int m = row_ptr_[j + 1] - row_ptr_[j];
-    const int* rows = rows_.data() + row_ptr_[j];
-    double* l = values_.data() + value_ptr_[j];
-    double* d = d_.data() + 3 * j;
-    w0[first] = d[0];
-    if (size == 2) {
-      w0[first + 1] = d[1];
-      w1[first + 1] = d[2];
-    }
-    for (int q = 0; q < m; ++q) w0[rows[q]] = l[q];
-    if (size == 2) {
-      for (int q = 0; q < m; ++q) w1[rows[q]] = l[m + q];
-    }
-    for (int i = update_ptr_[j]; i < update_ptr_[j + 1]; ++i) {
-      const int k = update_block_[i], p = update_pos_[i];
-      const int size_k = block_first_[k + 1] - block_first_[k];
-      const int mk = row_ptr_[k + 1] - row_ptr_[k];
-      const int* rows_k = rows_.data() + row_ptr_[k];
-      const double* lk = values_.data() + value_ptr_[k];
-      const double* dk = d_.data() + 3 * k;
-      // y[c] = (row first+c of L_K) * D_K.
-      double y[2][2] = {{0, 0}, {0, 0}};
-      for (int c = 0; c < size; ++c) {
-        if (size_k == 1) {
-          y[c][0] = lk[p + c] * dk[0];
-        } else {
-          const double a = lk[p + c], b = lk[mk + p + c];
-          y[c][0] = a * dk[0] + b * dk[1];
-          y[c][1] = a * dk[1] + b * dk[2];
-        }
-      }
-      double* targets[2] = {w0, w1};
-      for (int c = 0; c < size; ++c) {
-        double* w = targets[c];
-        if (size_k == 1) {
-          const double y0 = y[c][0];
-          for (int q = p; q < mk; ++q) w[rows_k[q]] -= lk[q] * y0;
-        } else {
-          const double y0 = y[c][0], y1 = y[c][1];
-          const double* lk1 = lk + mk;
-          for (int q = p; q < mk; ++q) w[rows_k[q]] -= lk[q] * y0 + lk1[q] * y1;
-        }
-      }
-    }
-    double column_max0 = 0.0, column_max1 = 0.0;
-    for (int q = 0; q < m; ++q) column_max0 = std::max(column_max0, std::abs(w0[rows[q]]));
-    if (size == 2) {
-      for (int q = 0; q < m; ++q) column_max1 = std::max(column_max1, std::abs(w1[rows[q]]));
-    }
-    auto clear = [&] {
-      w0[first] = 0.0;
-      if (size == 2) w0[first + 1] = w1[first] = w1[first + 1] = 0.0;
-      for (int q = 0; q < m; ++q) w0[rows[q]] = w1[rows[q]] = 0.0;
-    };
-    double* inverse = d_inverse_.data() + 3 * j;
-    if (size == 1) {
-      const double pivot = w0[first];
-      const double zero = kZeroPivot * row_scale_[order_.perm[first]];
-      if (!(std::abs(pivot) > zero && std::abs(pivot) >= u * column_max0)) {
-        clear();
-        return j;
-      }
-      d[0] = pivot;
-      inverse[0] = 1.0 / pivot;
-      for (int q = 0; q < m; ++q) l[q] = w0[rows[q]] * inverse[0];
-      if (pivot < 0.0) ++*negative;
-    } else {
-      const TwoByTwo pivot{w0[first], w0[first + 1], w1[first + 1]};
-      const double det = pivot.Determinant();
-      // Duff-Reid: |D^{-1}| (column maxima) <= 1/u, with |D^{-1}| = |adj D| / |det|.
-      const double zero =
-          kZeroPivot * row_scale_[order_.perm[first]] * row_scale_[order_.perm[first + 1]];
-      const bool stable =
-          std::abs(det) > zero &&
-          u * (std::abs(pivot.d22) * column_max0 + std::abs(pivot.d21) * column_max1) <=
-              std::abs(det) &&
-          u * (std::abs(pivot.d21) * column_max0 + std::abs(pivot.d11) * column_max1) <=
-              std::abs(det);
-      if (!stable) {
-        clear();
-        return j;
-      }
-      d[0] = pivot.d11;
-      d[1] = pivot.d21;
-      d[2] = pivot.d22;
-      inverse[0] = pivot.d22 / det;
-      inverse[1] = -pivot.d21 / det;
-      inverse[2] = pivot.d11 / det;
-      for (int q = 0; q < m; ++q) {
-        const double x0 = w0[rows[q]], x1 = w1[rows[q]];
-        l[q] = x0 * inverse[0] + x1 * inverse[1];
-        l[m + q] = x0 * inverse[1] + x1 * inverse[2];
-      }
-      *negative += pivot.NegativeEigenvalues();
-    }
-    clear();
+    AccumulateBlock(j, j);
+    if (!EliminateBlock(j, u, negative)) return j;
   }
   return -1;
 }
 
-LdltReport SparseLdlt::DenseFactor(std::span<const double> values) {
-  dense_factor_.assign(static_cast<std::size_t>(n_) * n_, 0.0);
-  dense_pivots_.assign(n_, 0);
-  for (std::size_t t = 0; t < entry_of_triplet_.size(); ++t) {
-    const int e = entry_of_triplet_[t];
-    dense_factor_[static_cast<std::size_t>(entry_col_[e]) * n_ + entry_row_[e]] += values[t];
+void SparseLdlt::AccumulateBlock(int j, int eliminated) {
+  double* w0 = work0_.data();
+  double* w1 = work1_.data();
+  const int first = block_first_[j], size = block_first_[j + 1] - first;
+  const int m = row_ptr_[j + 1] - row_ptr_[j];
+  const int* rows = rows_.data() + row_ptr_[j];
+  const double* l = values_.data() + value_ptr_[j];
+  const double* d = d_.data() + 3 * j;
+  w0[first] = d[0];
+  if (size == 2) {
+    w0[first + 1] = d[1];
+    w1[first + 1] = d[2];
+  }
+  for (int q = 0; q < m; ++q) w0[rows[q]] = l[q];
+  if (size == 2) {
+    for (int q = 0; q < m; ++q) w1[rows[q]] = l[m + q];
+  }
+  // The update list is in ascending block order.
+  for (int i = update_ptr_[j]; i < update_ptr_[j + 1] && update_block_[i] < eliminated; ++i) {
+    const int k = update_block_[i], p = update_pos_[i];
+    const int size_k = block_first_[k + 1] - block_first_[k];
+    const int mk = row_ptr_[k + 1] - row_ptr_[k];
+    const int* rows_k = rows_.data() + row_ptr_[k];
+    const double* lk = values_.data() + value_ptr_[k];
+    const double* dk = d_.data() + 3 * k;
+    // y[c] = (row first+c of L_K) * D_K.
+    double y[2][2] = {{0, 0}, {0, 0}};
+    for (int c = 0; c < size; ++c) {
+      if (size_k == 1) {
+        y[c][0] = lk[p + c] * dk[0];
+      } else {
+        const double a = lk[p + c], b = lk[mk + p + c];
+        y[c][0] = a * dk[0] + b * dk[1];
+        y[c][1] = a * dk[1] + b * dk[2];
+      }
+    }
+    double* targets[2] = {w0, w1};
+    for (int c = 0; c < size; ++c) {
+      double* w = targets[c];
+      if (size_k == 1) {
+        const double y0 = y[c][0];
+        for (int q = p; q < mk; ++q) w[rows_k[q]] -= lk[q] * y0;
+      } else {
+        const double y0 = y[c][0], y1 = y[c][1];
+        const double* lk1 = lk + mk;
+        for (int q = p; q < mk; ++q) w[rows_k[q]] -= lk[q] * y0 + lk1[q] * y1;
+      }
+    }
+  }
+}
+
+void SparseLdlt::ClearBlock(int j) {
+  const int first = block_first_[j], size = block_first_[j + 1] - first;
+  work0_[first] = 0.0;
+  if (size == 2) work0_[first + 1] = work1_[first] = work1_[first + 1] = 0.0;
+  for (int p = row_ptr_[j]; p < row_ptr_[j + 1]; ++p) work0_[rows_[p]] = work1_[rows_[p]] = 0.0;
+}
+
+bool SparseLdlt::EliminateBlock(int j, double u, int* negative) {
+  const double* w0 = work0_.data();
+  const double* w1 = work1_.data();
+  const int first = block_first_[j], size = block_first_[j + 1] - first;
+  const int m = row_ptr_[j + 1] - row_ptr_[j];
+  const int* rows = rows_.data() + row_ptr_[j];
+  double* l = values_.data() + value_ptr_[j];
+  double* d = d_.data() + 3 * j;
+  double column_max0 = 0.0, column_max1 = 0.0;
+  for (int q = 0; q < m; ++q) column_max0 = std::max(column_max0, std::abs(w0[rows[q]]));
+  if (size == 2) {
+    for (int q = 0; q < m; ++q) column_max1 = std::max(column_max1, std::abs(w1[rows[q]]));
+  }
+  double* inverse = d_inverse_.data() + 3 * j;
+  if (size == 1) {
+    const double pivot = w0[first];
+    const double zero = kZeroPivot * row_scale_[order_.perm[first]];
+    if (!(std::abs(pivot) > zero && std::abs(pivot) >= u * column_max0)) {
+      ClearBlock(j);
+      return false;
+    }
+    d[0] = pivot;
+    inverse[0] = 1.0 / pivot;
+    for (int q = 0; q < m; ++q) l[q] = w0[rows[q]] * inverse[0];
+    if (pivot < 0.0) ++*negative;
+  } else {
+    const TwoByTwo pivot{w0[first], w0[first + 1], w1[first + 1]};
+    const double det = pivot.Determinant();
+    // Duff-Reid: |D^{-1}| (column maxima) <= 1/u, with |D^{-1}| = |adj D| / |det|.
+    const double zero =
+        kZeroPivot * row_scale_[order_.perm[first]] * row_scale_[order_.perm[first + 1]];
+    const bool stable =
+        std::abs(det) > zero &&
+        u * (std::abs(pivot.d22) * column_max0 + std::abs(pivot.d21) * column_max1) <=
+            std::abs(det) &&
+        u * (std::abs(pivot.d21) * column_max0 + std::abs(pivot.d11) * column_max1) <=
+            std::abs(det);
+    if (!stable) {
+      ClearBlock(j);
+      return false;
+    }
+    d[0] = pivot.d11;
+    d[1] = pivot.d21;
+    d[2] = pivot.d22;
+    inverse[0] = pivot.d22 / det;
+    inverse[1] = -pivot.d21 / det;
+    inverse[2] = pivot.d11 / det;
+    for (int q = 0; q < m; ++q) {
+      const double x0 = w0[rows[q]], x1 = w1[rows[q]];
+      l[q] = x0 * inverse[0] + x1 * inverse[1];
+      l[m + q] = x0 * inverse[1] + x1 * inverse[2];
+    }
+    *negative += pivot.NegativeEigenvalues();
+  }
+  ClearBlock(j);
+  return true;
+}
+
+int SparseLdlt::FactorTail(int first_block, int* negative) {
+  const int blocks = static_cast<int>(block_first_.size()) - 1;
+  const int tail_first = block_first_[first_block], t = n_ - tail_first;
+  tail_factor_.assign(static_cast<std::size_t>(t) * t, 0.0);
+  tail_pivots_.assign(t, 0);
+  auto at = [&](int r, int c) -> double& {
+    return tail_factor_[static_cast<std::size_t>(c - tail_first) * t + (r - tail_first)];
+  };
+  for (int j = first_block; j < blocks; ++j) {
+    AccumulateBlock(j, first_block);
+    const int first = block_first_[j], size = block_first_[j + 1] - first;
+    const double* columns[2] = {work0_.data(), work1_.data()};
+    for (int c = 0; c < size; ++c) {
+      for (int r = first + c; r < first + size; ++r) at(r, first + c) = columns[c][r];
+      for (int p = row_ptr_[j]; p < row_ptr_[j + 1]; ++p) {
+        at(rows_[p], first + c) = columns[c][rows_[p]];
+      }
+    }
+    ClearBlock(j);
   }
   int info = 0, lwork = -1;
   double optimal = 0.0;
-  dsytrf_("L", &n_, dense_factor_.data(), &n_, dense_pivots_.data(), &optimal, &lwork, &info, 1);
+  dsytrf_("L", &t, tail_factor_.data(), &t, tail_pivots_.data(), &optimal, &lwork, &info, 1);
   lwork = std::max(1, static_cast<int>(optimal));
   std::vector<double> work(lwork);
-  dsytrf_("L", &n_, dense_factor_.data(), &n_, dense_pivots_.data(), work.data(), &lwork, &info, 1);
-  LdltReport report;
-  report.dense = true;
-  auto at = [&](int r, int c) { return dense_factor_[static_cast<std::size_t>(c) * n_ + r]; };
-  // The original row at each pivot position, following dsytrf's interchanges.
-  std::vector<int> row(n_);
-  for (int k = 0; k < n_; ++k) row[k] = k;
-  for (int k = 0; k < n_; ++k) {
-    if (dense_pivots_[k] > 0) {
-      std::swap(row[k], row[dense_pivots_[k] - 1]);
-      const double pivot = at(k, k);
+  dsytrf_("L", &t, tail_factor_.data(), &t, tail_pivots_.data(), work.data(), &lwork, &info, 1);
+  // The original row at each tail position, following dsytrf's interchanges.
+  std::vector<int> row(order_.perm.begin() + tail_first, order_.perm.end());
+  int rank = 0;
+  *negative = 0;
+  for (int k = 0; k < t; ++k) {
+    const double* column = tail_factor_.data() + static_cast<std::size_t>(k) * t;
+    if (tail_pivots_[k] > 0) {
+      std::swap(row[k], row[tail_pivots_[k] - 1]);
+      const double pivot = column[k];
       if (std::abs(pivot) > kZeroPivot * row_scale_[row[k]]) {
-        ++report.rank;
-        if (pivot < 0.0) ++report.negative_eigenvalues;
+        ++rank;
+        if (pivot < 0.0) ++*negative;
       }
     } else {
-      std::swap(row[k + 1], row[-dense_pivots_[k] - 1]);
-      const TwoByTwo pivot{at(k, k), at(k + 1, k), at(k + 1, k + 1)};
+      std::swap(row[k + 1], row[-tail_pivots_[k] - 1]);
+      const TwoByTwo pivot{column[k], column[k + 1], column[t + k + 1]};
       const bool regular =
           std::abs(pivot.Determinant()) > kZeroPivot * row_scale_[row[k]] * row_scale_[row[k + 1]];
-      report.rank += regular ? 2 : 1;
-      if (regular) report.negative_eigenvalues += pivot.NegativeEigenvalues();
+      rank += regular ? 2 : 1;
+      if (regular) *negative += pivot.NegativeEigenvalues();
       ++k;
     }
   }
-  if (report.rank < n_ || info != 0) report.status = LdltStatus::kSingular;
-  return report;
+  return rank;  // dsytrf's INFO > 0, an exactly zero pivot, is among the rank's zeros
 }
 
 LdltReport SparseLdlt::Factorize(std::span<const double> values, double pivot_tolerance) {
@@ -572,7 +608,6 @@ LdltReport SparseLdlt::Factorize(std::span<const double> values, double pivot_to
     row_scale_[entry_row_[e]] = std::max(row_scale_[entry_row_[e]], a);
     row_scale_[entry_col_[e]] = std::max(row_scale_[entry_col_[e]], a);
   }
-  dense_ = false;
   if (!has_order()) {
     order_ = ChooseOrder(values);
     BuildSymbolic();
@@ -580,7 +615,9 @@ LdltReport SparseLdlt::Factorize(std::span<const double> values, double pivot_to
   int negative = 0;
   int failed = NumericFactor(values, pivot_tolerance, &negative);
   std::vector<int> delayed;
-  for (int attempt = 0; failed >= 0 && attempt < kReorderAttempts; ++attempt) {
+  for (int attempt = 0;
+       failed >= 0 && attempt < kReorderAttempts && n_ - block_first_[failed] > kDenseTailRows;
+       ++attempt) {
     for (int k = block_first_[failed]; k < block_first_[failed + 1]; ++k) {
       delayed.push_back(order_.perm[k]);
     }
@@ -589,25 +626,24 @@ LdltReport SparseLdlt::Factorize(std::span<const double> values, double pivot_to
     report.reordered = true;
     failed = NumericFactor(values, pivot_tolerance, &negative);
   }
-  if (failed < 0) {
-    report.negative_eigenvalues = negative;
-    report.rank = n_;
-    return report;
+  report.negative_eigenvalues = negative;
+  report.rank = n_;
+  sparse_blocks_ = static_cast<int>(block_first_.size()) - 1;
+  tail_factor_.clear();
+  tail_pivots_.clear();
+  if (failed >= 0) {
+    sparse_blocks_ = failed;
+    int tail_negative = 0;
+    const int tail_rank = FactorTail(failed, &tail_negative);
+    report.dense_tail = n_ - block_first_[failed];
+    report.rank = n_ - report.dense_tail + tail_rank;
+    report.negative_eigenvalues += tail_negative;
+    if (report.rank < n_) report.status = LdltStatus::kSingular;
   }
-  const LdltReport dense = DenseFactor(values);
-  dense_ = dense.status == LdltStatus::kOk;
-  report.status = dense.status;
-  report.rank = dense.rank;
-  report.negative_eigenvalues = dense.negative_eigenvalues;
-  report.dense = true;
   return report;
 }
 
 void SparseLdlt::Solve(std::span<double> rhs) const {
-  if (dense_) {
-    SolveWithDenseFactor(n_, dense_factor_.data(), dense_pivots_.data(), rhs.data());
-    return;
-  }
   std::vector<double> work(n_);
   SolveWithFactor(View(), rhs.data(), work.data());
 }
@@ -615,7 +651,7 @@ void SparseLdlt::Solve(std::span<double> rhs) const {
 LdltFactorView SparseLdlt::View() const {
   LdltFactorView v;
   v.n = n_;
-  v.blocks = static_cast<int>(block_first_.size()) - 1;
+  v.blocks = sparse_blocks_;
   v.perm = order_.perm.data();
   v.block_first = block_first_.data();
   v.row_ptr = row_ptr_.data();
@@ -623,16 +659,20 @@ LdltFactorView SparseLdlt::View() const {
   v.value_ptr = value_ptr_.data();
   v.values = values_.data();
   v.d_inverse = d_inverse_.data();
+  v.tail = static_cast<int>(tail_pivots_.size());
+  v.tail_factor = tail_factor_.data();
+  v.tail_pivots = tail_pivots_.data();
   return v;
 }
 
 std::int64_t SparseLdlt::factor_ints() const {
-  const std::int64_t blocks = static_cast<std::int64_t>(block_first_.size()) - 1;
-  return n_ + 3 * (blocks + 1) + static_cast<std::int64_t>(rows_.size());
+  const std::int64_t tail = static_cast<std::int64_t>(tail_pivots_.size());
+  return n_ + 3 * (sparse_blocks_ + 1) + row_ptr_[sparse_blocks_] + tail;
 }
 
 std::int64_t SparseLdlt::factor_doubles() const {
-  return static_cast<std::int64_t>(values_.size()) + static_cast<std::int64_t>(d_inverse_.size());
+  const std::int64_t tail = static_cast<std::int64_t>(tail_pivots_.size());
+  return value_ptr_[sparse_blocks_] + 3 * static_cast<std::int64_t>(sparse_blocks_) + tail * tail;
 }
 
 }  // namespace auvsim::linalg

@@ -8,9 +8,12 @@
 // magnitude into 2x2 pivots, and a minimum-degree order on the resulting blocks keeps the fill
 // low. Later factorizations of matrices with the same pattern reuse the order and its symbolic
 // structure, and test every pivot against the threshold `pivot_tolerance` (Duff-Reid: no entry
-// of L above 1/tolerance); a failed pivot delays its rows to the end of a new order for that
-// matrix, and when that fails too, the matrix is factored densely by LAPACK's Bunch-Kaufman
-// (dsytrf). A pivot numerically zero in the dense factorization reports the matrix singular.
+// of L above 1/tolerance). A failed pivot with many rows after it delays its rows to the end of
+// a new order for that matrix; when a pivot fails near the end (or the reorders fail too), the
+// Schur complement of the rows from it on, the "tail", is factored densely by LAPACK's
+// Bunch-Kaufman (dsytrf), as a multifrontal solver factors its delayed pivots at the root. A
+// pivot numerically zero in the tail reports the matrix singular, with its rank; the inertia
+// is that of the sparse part's D plus the tail's (Sylvester).
 // Memory of the ordering is quadratic in the number of pivot blocks (bitset adjacency).
 
 #include <cstdint>
@@ -44,13 +47,16 @@ struct LdltReport {
   int negative_eigenvalues = 0;
   int rank = 0;            // n when kOk; the numerically nonzero pivots when kSingular
   bool reordered = false;  // the stored order failed a pivot test and was replaced
-  bool dense = false;      // the factor is the dense Bunch-Kaufman fallback
+  int dense_tail = 0;      // rows factored densely (see LdltFactorView::tail)
 };
 
-// The sparse factor as flat arrays, in the permuted numbering: block b covers positions
+// The factor as flat arrays, in the permuted numbering: block b < blocks covers positions
 // block_first[b] .. block_first[b+1]-1; below its diagonal block it has rows
 // rows[row_ptr[b] .. row_ptr[b+1]-1] (ascending) and values (column-major, one column per
 // position of the block) from values[value_ptr[b]]; d_inverse holds D_b^{-1} as (11, 21, 22).
+// The last `tail` positions (from block_first[blocks] = n - tail) are the Schur complement
+// left after those blocks, factored by dsytrf: `tail_factor` (lower, tail x tail) and
+// `tail_pivots`.
 struct LdltFactorView {
   int n = 0;
   int blocks = 0;
@@ -61,12 +67,13 @@ struct LdltFactorView {
   const int* value_ptr = nullptr;
   const double* values = nullptr;
   const double* d_inverse = nullptr;
+  int tail = 0;
+  const double* tail_factor = nullptr;
+  const int* tail_pivots = nullptr;
 };
 
 // Solves L D L^T (P x) = P b in place on `rhs` (length n); `work` has length n.
 void SolveWithFactor(const LdltFactorView& factor, double* rhs, double* work);
-// The dense fallback's solve: `factor` and `pivots` are dsytrf's output (lower, n x n).
-void SolveWithDenseFactor(int n, const double* factor, const int* pivots, double* rhs);
 
 class SparseLdlt {
  public:
@@ -91,12 +98,9 @@ class SparseLdlt {
   // After a kOk Factorize: solves A x = b in place.
   void Solve(std::span<double> rhs) const;
 
-  // The factor of the last kOk Factorize; `dense()` says which form it has.
-  bool dense() const { return dense_; }
+  // The factor of the last kOk Factorize.
   LdltFactorView View() const;
-  const std::vector<double>& dense_factor() const { return dense_factor_; }
-  const std::vector<int>& dense_pivots() const { return dense_pivots_; }
-  // Sizes of the sparse factor's arrays for the current order (ints, doubles).
+  // Sizes of View()'s arrays (ints, doubles); for the current order alone until a Factorize.
   std::int64_t factor_ints() const;
   std::int64_t factor_doubles() const;
 
@@ -105,7 +109,15 @@ class SparseLdlt {
   void BuildSymbolic();
   // Assembles `values` and eliminates; returns the first failing block or -1.
   int NumericFactor(std::span<const double> values, double pivot_tolerance, int* negative);
-  LdltReport DenseFactor(std::span<const double> values);
+  // Block j's columns of the Schur complement after eliminating blocks 0..eliminated-1, into
+  // work0_ and work1_ at the block's positions and its rows.
+  void AccumulateBlock(int j, int eliminated);
+  // Tests block j's accumulated pivot; when it passes, stores its D, D^{-1} and L columns.
+  bool EliminateBlock(int j, double pivot_tolerance, int* negative);
+  void ClearBlock(int j);
+  // Factors the Schur complement from block first_block on densely into tail_factor_ and
+  // tail_pivots_; returns its numerical rank, its negative eigenvalues in `negative`.
+  int FactorTail(int first_block, int* negative);
 
   int n_ = 0;
   // Unique lower-triangle entries (row >= col) of the pattern, and the entry of each triplet.
@@ -118,9 +130,9 @@ class SparseLdlt {
   std::vector<int> update_ptr_, update_block_, update_pos_;
   std::vector<double> values_, d_, d_inverse_, work0_, work1_;
   std::vector<double> row_scale_;  // largest entry of each row of the matrix being factored
-  bool dense_ = false;
-  std::vector<double> dense_factor_;
-  std::vector<int> dense_pivots_;
+  int sparse_blocks_ = 0;          // blocks eliminated sparsely; the rest is the dense tail
+  std::vector<double> tail_factor_;
+  std::vector<int> tail_pivots_;
 };
 
 }  // namespace auvsim::linalg

@@ -19,9 +19,9 @@ using linalg::LdltStatus;
 using linalg::PivotOrder;
 using linalg::SparseLdlt;
 
-// IW's header: a tag, the factor's form, n, blocks, stored rows, where the factor starts in A.
+// IW's header: a tag, the dense tail's rows, n, blocks, stored rows, where the factor starts
+// in A.
 constexpr int kTag = 0x4c444c54;  // "LDLT"
-constexpr int kSparse = 1, kDense = 2;
 constexpr int kHeader = 8;
 // IKEEP: the pivot order (0..n-1), the pair flags (n..2n-1), and at 2n whether it holds one.
 constexpr int kOrderStored = 1;
@@ -145,9 +145,8 @@ void Ma27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la,
     info[1] = report.rank;
     return;
   }
-  const std::int64_t ints = kHeader + (solver.dense() ? *n : solver.factor_ints());
-  const std::int64_t reals =
-      *nz + (solver.dense() ? static_cast<std::int64_t>(*n) * *n : solver.factor_doubles());
+  const std::int64_t ints = kHeader + solver.factor_ints();
+  const std::int64_t reals = *nz + solver.factor_doubles();
   if (ints > *liw) {
     info[0] = -3;
     info[1] = static_cast<int>(ints);
@@ -159,28 +158,24 @@ void Ma27Bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la,
     return;
   }
   info[14] = report.negative_eigenvalues;
-  iw[0] = kTag;
-  iw[2] = *n;
-  iw[5] = *nz;
-  double* factor = a + *nz;
-  int* out = iw + kHeader;
-  if (solver.dense()) {
-    iw[1] = kDense;
-    std::copy(solver.dense_pivots().begin(), solver.dense_pivots().end(), out);
-    std::copy(solver.dense_factor().begin(), solver.dense_factor().end(), factor);
-    return;
-  }
   const LdltFactorView v = solver.View();
-  iw[1] = kSparse;
+  iw[0] = kTag;
+  iw[1] = v.tail;
+  iw[2] = *n;
   iw[3] = v.blocks;
   iw[4] = v.row_ptr[v.blocks];
+  iw[5] = *nz;
+  int* out = iw + kHeader;
   out = std::copy(v.perm, v.perm + v.n, out);
   out = std::copy(v.block_first, v.block_first + v.blocks + 1, out);
   out = std::copy(v.row_ptr, v.row_ptr + v.blocks + 1, out);
   out = std::copy(v.value_ptr, v.value_ptr + v.blocks + 1, out);
-  std::copy(v.rows, v.rows + v.row_ptr[v.blocks], out);
+  out = std::copy(v.rows, v.rows + v.row_ptr[v.blocks], out);
+  std::copy(v.tail_pivots, v.tail_pivots + v.tail, out);
+  double* factor = a + *nz;
   factor = std::copy(v.values, v.values + v.value_ptr[v.blocks], factor);
-  std::copy(v.d_inverse, v.d_inverse + 3 * v.blocks, factor);
+  factor = std::copy(v.d_inverse, v.d_inverse + 3 * v.blocks, factor);
+  std::copy(v.tail_factor, v.tail_factor + static_cast<std::size_t>(v.tail) * v.tail, factor);
 }
 
 // MA27CD: solves with the factor MA27BD stored, in place on RHS.
@@ -188,21 +183,19 @@ void Ma27Cd(int* n, double* a, int* /*la*/, int* iw, int* /*liw*/, double* w, in
             double* rhs, int* /*iw1*/, int* /*nsteps*/, int* /*icntl*/, double* /*cntl*/) {
   if (iw[0] != kTag || iw[2] != *n) return;  // no factor: Ipopt never solves without one
   const double* factor = a + iw[5];
-  const int* in = iw + kHeader;
-  if (iw[1] == kDense) {
-    linalg::SolveWithDenseFactor(*n, factor, in, rhs);
-    return;
-  }
   LdltFactorView v;
   v.n = *n;
   v.blocks = iw[3];
-  v.perm = in;
+  v.perm = iw + kHeader;
   v.block_first = v.perm + v.n;
   v.row_ptr = v.block_first + v.blocks + 1;
   v.value_ptr = v.row_ptr + v.blocks + 1;
   v.rows = v.value_ptr + v.blocks + 1;
   v.values = factor;
   v.d_inverse = factor + v.value_ptr[v.blocks];
+  v.tail = iw[1];
+  v.tail_pivots = v.rows + v.row_ptr[v.blocks];
+  v.tail_factor = v.d_inverse + 3 * v.blocks;
   linalg::SolveWithFactor(v, rhs, w);
 }
 
@@ -219,7 +212,7 @@ void UseLdltLinearSolver(Ipopt::OptionsList& options) {
   // Debian's Ipopt has no MC19; the MPC's KKT systems need no scaling of their own (Ipopt's
   // NLP scaling applies).
   options.SetStringValue("linear_system_scaling", "none");
-  // The dense fallback needs n^2 reals: grow the workspace by what is asked, not tenfold.
+  // A dense tail needs up to n^2 reals: grow the workspace by what is asked, not tenfold.
   options.SetNumericValue("ma27_meminc_factor", 1.2);
 }
 

@@ -130,11 +130,12 @@ TEST(SparseLdlt, PairsZeroDiagonalRowsIntoTwoByTwoPivots) {
   const Triplets t = RandomKkt(15, 6, 2, rng);
   SparseLdlt ldlt;
   ASSERT_EQ(ldlt.Analyse(t.pattern), LdltStatus::kOk);
-  ASSERT_EQ(ldlt.Factorize(t.values, 1e-8).status, LdltStatus::kOk);
+  const LdltReport report = ldlt.Factorize(t.values, 1e-8);
+  ASSERT_EQ(report.status, LdltStatus::kOk);
   int pairs = 0;
   for (std::uint8_t p : ldlt.order().pairs_with_next) pairs += p;
   EXPECT_EQ(pairs, 16 * 6);  // every constraint row has its 2x2 pivot
-  EXPECT_FALSE(ldlt.dense());
+  EXPECT_EQ(report.dense_tail, 0);
 }
 
 TEST(SparseLdlt, SumsDuplicatesAndEitherTriangle) {
@@ -178,11 +179,12 @@ TEST(SparseLdlt, ReportsASingularMatrixWithItsRank) {
   const LdltReport report = ldlt.Factorize(t.values, 1e-8);
   EXPECT_EQ(report.status, LdltStatus::kSingular);
   EXPECT_EQ(report.rank, n);
+  EXPECT_GT(report.dense_tail, 0);
 }
 
 TEST(SparseLdlt, ReordersWhenTheStoredOrderFailsAPivot) {
   std::mt19937 rng(9);
-  Triplets t = RandomSparse(60, 0.08, rng);
+  Triplets t = RandomSparse(120, 0.04, rng);
   for (std::size_t k = 0; k < t.values.size(); ++k) {
     if (t.pattern.rows[k] == t.pattern.cols[k]) t.values[k] = 3.0 + t.pattern.rows[k] % 3;
   }
@@ -198,11 +200,59 @@ TEST(SparseLdlt, ReordersWhenTheStoredOrderFailsAPivot) {
   const LdltReport report = ldlt.Factorize(t.values, 1e-8);
   ASSERT_EQ(report.status, LdltStatus::kOk);
   EXPECT_TRUE(report.reordered);
+  EXPECT_EQ(report.dense_tail, 0);
   EXPECT_NE(ldlt.order().perm[0], first_pivot);
   EXPECT_EQ(report.negative_eigenvalues, NegativeEigenvalues(Dense(t)));
   Eigen::VectorXd x = Eigen::VectorXd::Ones(t.pattern.n);
   ldlt.Solve({x.data(), static_cast<std::size_t>(x.size())});
   EXPECT_LE((Dense(t) * x - Eigen::VectorXd::Ones(t.pattern.n)).norm(), 1e-10 * x.norm());
+}
+
+// The stored order's pivot three positions from the end made exactly zero (its Schur
+// complement entry cancelled): the last rows are factored densely, without a new order, and
+// the factor still solves and counts the inertia.
+TEST(SparseLdlt, FactorsTheRowsFromAFailedPivotNearTheEndDensely) {
+  std::mt19937 rng(11);
+  Triplets t = RandomSparse(120, 0.04, rng);
+  for (std::size_t k = 0; k < t.values.size(); ++k) {
+    if (t.pattern.rows[k] == t.pattern.cols[k]) t.values[k] = 3.0 + t.pattern.rows[k] % 3;
+  }
+  const int n = t.pattern.n;
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.Analyse(t.pattern), LdltStatus::kOk);
+  ASSERT_EQ(ldlt.Factorize(t.values, 1e-8).status, LdltStatus::kOk);
+  const std::vector<int> perm = ldlt.order().perm;
+  ASSERT_EQ(ldlt.order().pairs_with_next[n - 3], 0);
+  ASSERT_EQ(ldlt.order().pairs_with_next[n - 4], 0);
+  // The Schur complement at position n-3 of P A P^T, cancelled from its diagonal.
+  Eigen::MatrixXd permuted(n, n);
+  const Eigen::MatrixXd a = Dense(t);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) permuted(i, j) = a(perm[i], perm[j]);
+  }
+  const int k = n - 3;
+  const Eigen::MatrixXd leading = permuted.topLeftCorner(k, k);
+  const Eigen::VectorXd coupling = permuted.block(0, k, k, 1);
+  const double schur = permuted(k, k) - coupling.dot(leading.ldlt().solve(coupling));
+  for (std::size_t e = 0; e < t.values.size(); ++e) {
+    if (t.pattern.rows[e] == perm[k] && t.pattern.cols[e] == perm[k]) t.values[e] -= schur;
+  }
+  const Eigen::MatrixXd changed = Dense(t);
+  const Eigen::VectorXd eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(changed).eigenvalues().cwiseAbs();
+  ASSERT_GT(eig.minCoeff(), 1e-6 * eig.maxCoeff());  // the matrix itself stays regular
+  const LdltReport report = ldlt.Factorize(t.values, 1e-8);
+  ASSERT_EQ(report.status, LdltStatus::kOk);
+  EXPECT_FALSE(report.reordered);
+  EXPECT_EQ(report.dense_tail, 3);
+  EXPECT_EQ(report.rank, n);
+  EXPECT_EQ(report.negative_eigenvalues, NegativeEigenvalues(changed));
+  EXPECT_EQ(ldlt.View().tail, 3);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  Eigen::VectorXd x = b;
+  ldlt.Solve({x.data(), static_cast<std::size_t>(x.size())});
+  EXPECT_LE((changed * x - b).norm(), 1e-10 * (changed.norm() * x.norm() + b.norm()));
+  EXPECT_LE((x - changed.fullPivLu().solve(b)).norm(), 1e-8 * x.norm());
 }
 
 TEST(SparseLdlt, KeepsTheOrderForLaterMatricesWithThePattern) {
