@@ -402,7 +402,9 @@ struct ObstacleSelectionSpec {
 
 struct IpoptSpec {
   int max_iter = 50;
-  double max_cpu_time = 0.5;  // s per solve
+  // s per solve: a guard against a runaway solve, not the budget (max_iter is). A solve it
+  // stops ends where the machine's speed put it, and the run stops being reproducible.
+  double max_cpu_time = 10.0;
   double tol = 1e-5;
   double acceptable_tol = 1e-3;
   int print_level = 0;

@@ -134,14 +134,9 @@ TEST(GpMpcPredictionTest, GpResidualPredictsAFouledPlantBetterThanTheNominalMode
 }
 
 // Small GP sizes keep the in-run training short; the behaviour checked does not depend on them.
-// A small GP, and the per-solve CPU budget lifted: these tests check what the controller
-// computes, not the 0.5 s budget, which solves after a posterior rebuild can exceed in the
-// sanitizer build on a loaded machine (CI counted two such failures); worlds and benchmarks
-// measure the budget.
 const std::vector<std::string> kSmallGp = {
     "controller.gp.training_points=150", "controller.gp.inducing_points=30",
-    "controller.gp.restarts=1", "controller.gp.excitation_duration=40",
-    "controller.mpc.ipopt.max_cpu_time=5"};
+    "controller.gp.restarts=1", "controller.gp.excitation_duration=40"};
 
 ControlRequest InitialRequest(const World& world) {
   Plant plant(world.spec.vehicle, world.spec.environment, world.spec.physics, 1);
@@ -331,8 +326,8 @@ TEST(GpMpcControllerTest, FallsBackToTheNominalMpcWhenTheGpMakesTheProblemInfeas
   const std::string file = (dir / "push.gp").string();
   SaveGpModel(TrainGpModel(z, d, layout.input_names, layout.output_names, options), file);
 
-  // Fast machines see Ipopt prove infeasibility; slow ones (sanitizers) stop on max_cpu_time
-  // first, and the iterate it stops at must not count as a usable plan either.
+  // Ipopt proves infeasibility (or, on a machine slow enough for the CPU-time guard, stops
+  // first), and the iterate it stops at must not count as a usable plan either.
   const World world = LoadWorld("worlds/gp/track_spiral_gp_mpc.yaml",
                                 {"controller.gp.model=" + file, "vehicle.initial.u=1.55"});
   ASSERT_EQ(world.spec.controller.mpc.input_min[0], 0.0);  // no braking
