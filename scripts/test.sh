@@ -13,7 +13,7 @@ scripts/format_check.sh
 
 echo "== release build and tests"
 scripts/build.sh
-ctest --preset release -j"$jobs"
+ctest --preset release -j"$jobs" --output-on-failure
 
 echo "== ASan + UBSan build and unit tests"
 # The asan preset builds at -O1 with line tables only (-g1): sanitizer reports still name
@@ -21,7 +21,7 @@ echo "== ASan + UBSan build and unit tests"
 # control/mpc/mpc_controller.cc), the largest share of CI's wall time.
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
-ctest --preset asan -j"$jobs"
+ctest --preset asan -j"$jobs" --output-on-failure
 
 if [ -x "$root/scripts/fuzz.sh" ]; then
   echo "== fuzzing the world loader"

@@ -88,7 +88,9 @@ TEST(RoutePlanner, DisplacementRateBoundsTheHullAxisAlongDubinsCurves) {
         }
         EXPECT_LE(fastest, rate * (1 + 1e-9))
             << "radius " << radius << " slope " << slope << " curvature " << curvature;
-        if (curvature != 0.0) EXPECT_GT(fastest, 0.99 * rate);
+        if (curvature != 0.0) {
+          EXPECT_GT(fastest, 0.99 * rate);
+        }
       }
     }
   }
