@@ -231,16 +231,26 @@ PivotOrder SparseLdlt::ChooseOrder(std::span<const double> values,
   }
   std::vector<std::uint8_t> is_delayed(n_, 0);
   for (int v : delayed) is_delayed[v] = 1;
+  auto negligible = [&](int v) { return diagonal[v] <= kSmallDiagonal * off_max[v]; };
+  // A negligible-diagonal row z pairs with the neighbour v giving the stablest 2x2 pivot
+  // [[d_v, a], [a, ~0]]: its inverse [[0, 1/a], [1/a, -d_v/a^2]] grows z's column of L by up
+  // to (a off_max_v + d_v off_max_z) / a^2 (Duff-Reid's bound on the matrix's values); the
+  // smallest growth wins, which keeps away from variables whose barrier diagonal grows during
+  // a solve. The largest coupling alone chose such variables, whose pivots then failed: on
+  // paper/track_sinusoid 31 s of run against 12 s; also bounding v's column (off_max_z / a),
+  // or the largest coupling within 10x of the least growth, took 57 and 70 s.
   std::vector<int> partner(n_, -1);
   for (int z = 0; z < n_; ++z) {
-    if (partner[z] >= 0 || diagonal[z] > kSmallDiagonal * off_max[z]) continue;
+    if (partner[z] >= 0 || !negligible(z)) continue;
     int best = -1;
-    double best_weight = 0.0;
+    double best_score = 0.0;
     for (int i = start[z]; i < start[z + 1]; ++i) {
       const int v = neighbour[i];
-      if (partner[v] >= 0 || is_delayed[v] != is_delayed[z]) continue;
-      if (weight[i] > best_weight) {
-        best_weight = weight[i];
+      if (partner[v] >= 0 || is_delayed[v] != is_delayed[z] || weight[i] == 0.0) continue;
+      const double a = weight[i];
+      const double score = a * a / (a * off_max[v] + diagonal[v] * off_max[z]);
+      if (score > best_score) {
+        best_score = score;
         best = v;
       }
     }
@@ -263,7 +273,10 @@ PivotOrder SparseLdlt::ChooseOrder(std::span<const double> values,
   std::vector<std::uint8_t> block_last(blocks);
   for (int b = 0; b < blocks; ++b) {
     block_weight[b] = second_member[b] >= 0 ? 2 : 1;
-    block_last[b] = is_delayed[first_member[b]];
+    // A negligible diagonal left without a partner fails as a 1x1 pivot unless fill makes it
+    // nonzero: last, with the delayed rows, where the dense tail takes it if it still fails.
+    const bool unpaired = second_member[b] < 0 && negligible(first_member[b]);
+    block_last[b] = is_delayed[first_member[b]] || unpaired;
   }
   MinimumDegree graph(blocks, block_weight);
   for (int e = 0; e < entries; ++e) graph.Connect(block_of[entry_row_[e]], block_of[entry_col_[e]]);

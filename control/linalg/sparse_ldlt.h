@@ -4,17 +4,17 @@
 // triangular and D block diagonal of 1x1 and 2x2 pivots, which gives the exact inertia.
 //
 // The pivot order is chosen once from the values of the first matrix (ChooseOrder): rows with a
-// negligible diagonal (KKT constraint rows) are paired with the coupled column of largest
-// magnitude into 2x2 pivots, and a minimum-degree order on the resulting blocks keeps the fill
-// low. Later factorizations of matrices with the same pattern reuse the order and its symbolic
-// structure, and test every pivot against the threshold `pivot_tolerance` (Duff-Reid: no entry
-// of L above 1/tolerance). A failed pivot with many rows after it delays its rows to the end of
-// a new order for that matrix; when a pivot fails near the end (or the reorders fail too), the
-// Schur complement of the rows from it on, the "tail", is factored densely by LAPACK's
-// Bunch-Kaufman (dsytrf), as a multifrontal solver factors its delayed pivots at the root. A
-// pivot numerically zero in the tail reports the matrix singular, with its rank; the inertia
-// is that of the sparse part's D plus the tail's (Sylvester).
-// Memory of the ordering is quadratic in the number of pivot blocks (bitset adjacency).
+// negligible diagonal (KKT constraint rows) are paired into 2x2 pivots with the coupled column
+// whose pivot grows L least, rows left without a partner go last, and a minimum-degree order on
+// the resulting blocks keeps the fill low. Later factorizations of matrices with the same pattern
+// reuse the order and its symbolic structure, and test every pivot against the threshold
+// `pivot_tolerance` (Duff-Reid: no entry of L above 1/tolerance). A failed pivot with many rows
+// after it delays its rows to the end of a new order for that matrix; when a pivot fails near the
+// end (or the reorders fail too), the Schur complement of the rows from it on, the "tail", is
+// factored densely by LAPACK's Bunch-Kaufman (dsytrf), as a multifrontal solver factors its delayed
+// pivots at the root. A pivot numerically zero in the tail reports the matrix singular, with its
+// rank; the inertia is that of the sparse part's D plus the tail's (Sylvester). Memory of the
+// ordering is quadratic in the number of pivot blocks (bitset adjacency).
 
 #include <cstdint>
 #include <span>

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -90,7 +91,10 @@ Triplets RandomKkt(int stages, int nx, int nu, std::mt19937& rng) {
   return t;
 }
 
-void ExpectSolvesAndCounts(const Triplets& t, double tolerance = 1e-10) {
+// The factor's inertia, its backward error (the residual, the factorization's own property:
+// at most 1e-11 of |A||x| + |b|) and its forward error against a full-pivoting LU, which
+// scales with the condition number: at most 1e-12 cond(A).
+void ExpectSolvesAndCounts(const Triplets& t) {
   SparseLdlt ldlt;
   ASSERT_EQ(ldlt.Analyse(t.pattern), LdltStatus::kOk);
   const LdltReport report = ldlt.Factorize(t.values, 1e-8);
@@ -105,8 +109,10 @@ void ExpectSolvesAndCounts(const Triplets& t, double tolerance = 1e-10) {
   const Eigen::VectorXd reference = a.fullPivLu().solve(b);
   Eigen::VectorXd x = b;
   ldlt.Solve({x.data(), static_cast<std::size_t>(x.size())});
-  EXPECT_LE((x - reference).norm(), tolerance * reference.norm());
-  EXPECT_LE((a * x - b).norm(), 1e-10 * (a.norm() * x.norm() + b.norm()));
+  const Eigen::VectorXd singular = Eigen::JacobiSVD<Eigen::MatrixXd>(a).singularValues();
+  const double condition = singular(0) / singular(singular.size() - 1);
+  EXPECT_LE((x - reference).norm(), 1e-12 * condition * reference.norm());
+  EXPECT_LE((a * x - b).norm(), 1e-11 * (a.norm() * x.norm() + b.norm()));
 }
 
 TEST(SparseLdlt, SolvesRandomSparseIndefiniteMatricesWithTheirInertia) {
@@ -136,6 +142,45 @@ TEST(SparseLdlt, PairsZeroDiagonalRowsIntoTwoByTwoPivots) {
   for (std::uint8_t p : ldlt.order().pairs_with_next) pairs += p;
   EXPECT_EQ(pairs, 16 * 6);  // every constraint row has its 2x2 pivot
   EXPECT_EQ(report.dense_tail, 0);
+}
+
+// A constraint row (zero diagonal) coupled to a variable with a large barrier diagonal (1e8,
+// coupling 1: growth 1e8), to one with diagonal 2 (coupling 1: growth 3) and to one with
+// diagonal 0.01 (coupling 0.5: growth 2.04): it pairs with the last.
+// A second constraint row whose only neighbour is taken stays 1x1, and goes last.
+TEST(SparseLdlt, PairsConstraintRowsWhereTheirPivotGrowsLLeast) {
+  Triplets t;
+  t.pattern.n = 5;
+  t.Add(0, 0, 1e8);   // variable with an active bound
+  t.Add(1, 1, 0.01);  // nearly free variable
+  t.Add(2, 2, 2.0);   // ordinary variable
+  t.Add(3, 3, 0.0);   // constraint row: x0 + 0.5 x1 + x2
+  t.Add(3, 0, 1.0);
+  t.Add(3, 1, 0.5);
+  t.Add(3, 2, 1.0);
+  t.Add(4, 4, 0.0);  // constraint row on x1 alone
+  t.Add(4, 1, 1.0);
+  t.Add(2, 0, 0.3);
+  SparseLdlt ldlt;
+  ASSERT_EQ(ldlt.Analyse(t.pattern), LdltStatus::kOk);
+  const PivotOrder order = ldlt.ChooseOrder(t.values);
+  auto position = [&](int row) {
+    return static_cast<int>(std::find(order.perm.begin(), order.perm.end(), row) -
+                            order.perm.begin());
+  };
+  const int p3 = position(3);
+  ASSERT_EQ(order.pairs_with_next[p3] != 0 || (p3 > 0 && order.pairs_with_next[p3 - 1] != 0), true);
+  const int partner = order.pairs_with_next[p3] != 0 ? order.perm[p3 + 1] : order.perm[p3 - 1];
+  EXPECT_EQ(partner, 1);
+  EXPECT_EQ(position(4), 4);  // unpaired: last
+  const int p4 = position(4);
+  EXPECT_EQ(order.pairs_with_next[p4], 0);
+  EXPECT_EQ(order.pairs_with_next[p4 - 1], 0);
+  // The order factors the matrix (the last row's Schur complement is nonzero) with its inertia.
+  ASSERT_TRUE(ldlt.SetOrder(order));
+  const LdltReport report = ldlt.Factorize(t.values, 1e-8);
+  ASSERT_EQ(report.status, LdltStatus::kOk);
+  EXPECT_EQ(report.negative_eigenvalues, NegativeEigenvalues(Dense(t)));
 }
 
 TEST(SparseLdlt, SumsDuplicatesAndEitherTriangle) {
