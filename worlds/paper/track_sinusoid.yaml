@@ -11,5 +11,5 @@ mission:
 expect:
   # Floor: even the x component alone, followed at the box-corner speed 1.705 m/s (y, z ignored),
   # leaves a mean |x error| >= 2.87 m (3.46 m at 1.55 m/s; L1-optimal slew-limited fit to
-  # 15 cos(t/5), dynamic programming, README). Measured 5.30 m.
+  # 15 cos(t/5), dynamic programming, README). Measured 5.87 m (5.34 m with MUMPS).
   max_tracking_error_m: 6.0
