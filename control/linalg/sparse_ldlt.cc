@@ -411,7 +411,6 @@ void SparseLdlt::BuildSymbolic() {
   d_inverse_.assign(3 * blocks, 0.0);
   work0_.assign(n_, 0.0);
   work1_.assign(n_, 0.0);
-  sparse_blocks_ = blocks;
   tail_factor_.clear();
   tail_pivots_.clear();
 }
@@ -641,11 +640,9 @@ LdltReport SparseLdlt::Factorize(std::span<const double> values, double pivot_to
   }
   report.negative_eigenvalues = negative;
   report.rank = n_;
-  sparse_blocks_ = static_cast<int>(block_first_.size()) - 1;
   tail_factor_.clear();
   tail_pivots_.clear();
   if (failed >= 0) {
-    sparse_blocks_ = failed;
     int tail_negative = 0;
     const int tail_rank = FactorTail(failed, &tail_negative);
     report.dense_tail = n_ - block_first_[failed];
@@ -664,7 +661,7 @@ void SparseLdlt::Solve(std::span<double> rhs) const {
 LdltFactorView SparseLdlt::View() const {
   LdltFactorView v;
   v.n = n_;
-  v.blocks = sparse_blocks_;
+  v.blocks = SparseBlocks();
   v.perm = order_.perm.data();
   v.block_first = block_first_.data();
   v.row_ptr = row_ptr_.data();
@@ -678,14 +675,20 @@ LdltFactorView SparseLdlt::View() const {
   return v;
 }
 
+int SparseLdlt::SparseBlocks() const {
+  if (tail_pivots_.empty()) return static_cast<int>(block_first_.size()) - 1;
+  return block_of_[n_ - static_cast<int>(tail_pivots_.size())];
+}
+
 std::int64_t SparseLdlt::factor_ints() const {
   const std::int64_t tail = static_cast<std::int64_t>(tail_pivots_.size());
-  return n_ + 3 * (sparse_blocks_ + 1) + row_ptr_[sparse_blocks_] + tail;
+  return n_ + 3 * (SparseBlocks() + 1) + row_ptr_[SparseBlocks()] + tail;
 }
 
 std::int64_t SparseLdlt::factor_doubles() const {
   const std::int64_t tail = static_cast<std::int64_t>(tail_pivots_.size());
-  return value_ptr_[sparse_blocks_] + 3 * static_cast<std::int64_t>(sparse_blocks_) + tail * tail;
+  const int blocks = SparseBlocks();
+  return value_ptr_[blocks] + 3 * static_cast<std::int64_t>(blocks) + tail * tail;
 }
 
 }  // namespace auvsim::linalg

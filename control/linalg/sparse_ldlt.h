@@ -118,6 +118,8 @@ class SparseLdlt {
   // Factors the Schur complement from block first_block on densely into tail_factor_ and
   // tail_pivots_; returns its numerical rank, its negative eigenvalues in `negative`.
   int FactorTail(int first_block, int* negative);
+  // Blocks eliminated sparsely: all of them, or those before the dense tail.
+  int SparseBlocks() const;
 
   int n_ = 0;
   // Unique lower-triangle entries (row >= col) of the pattern, and the entry of each triplet.
@@ -130,7 +132,6 @@ class SparseLdlt {
   std::vector<int> update_ptr_, update_block_, update_pos_;
   std::vector<double> values_, d_, d_inverse_, work0_, work1_;
   std::vector<double> row_scale_;  // largest entry of each row of the matrix being factored
-  int sparse_blocks_ = 0;          // blocks eliminated sparsely; the rest is the dense tail
   std::vector<double> tail_factor_;
   std::vector<int> tail_pivots_;
 };

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -53,6 +54,14 @@ Triplets RandomSparse(int n, double density, std::mt19937& rng) {
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Dense(t)).eigenvalues().cwiseAbs();
     if (eig.minCoeff() > 1e-4 * eig.maxCoeff()) return t;
   }
+}
+
+// The same matrix with every diagonal entry 3, 4 or 5: its first order needs no 2x2 pivot.
+Triplets WithDiagonalFrom3To5(Triplets t) {
+  for (std::size_t k = 0; k < t.values.size(); ++k) {
+    if (t.pattern.rows[k] == t.pattern.cols[k]) t.values[k] = 3.0 + t.pattern.rows[k] % 3;
+  }
+  return t;
 }
 
 // The KKT matrix of a random stage-structured problem, as Ipopt assembles it: variables
@@ -168,14 +177,12 @@ TEST(SparseLdlt, PairsConstraintRowsWhereTheirPivotGrowsLLeast) {
     return static_cast<int>(std::find(order.perm.begin(), order.perm.end(), row) -
                             order.perm.begin());
   };
-  const int p3 = position(3);
-  ASSERT_EQ(order.pairs_with_next[p3] != 0 || (p3 > 0 && order.pairs_with_next[p3 - 1] != 0), true);
-  const int partner = order.pairs_with_next[p3] != 0 ? order.perm[p3 + 1] : order.perm[p3 - 1];
-  EXPECT_EQ(partner, 1);
-  EXPECT_EQ(position(4), 4);  // unpaired: last
-  const int p4 = position(4);
-  EXPECT_EQ(order.pairs_with_next[p4], 0);
-  EXPECT_EQ(order.pairs_with_next[p4 - 1], 0);
+  // Rows 1 and 3 form one 2x2 pivot: adjacent, the first of them flagged.
+  const int first = std::min(position(1), position(3));
+  EXPECT_EQ(std::abs(position(1) - position(3)), 1);
+  EXPECT_EQ(order.pairs_with_next[first], 1);
+  EXPECT_EQ(position(4), 4);  // unpaired: last, a 1x1 pivot
+  EXPECT_EQ(order.pairs_with_next[3], 0);
   // The order factors the matrix (the last row's Schur complement is nonzero) with its inertia.
   ASSERT_TRUE(ldlt.SetOrder(order));
   const LdltReport report = ldlt.Factorize(t.values, 1e-8);
@@ -229,10 +236,7 @@ TEST(SparseLdlt, ReportsASingularMatrixWithItsRank) {
 
 TEST(SparseLdlt, ReordersWhenTheStoredOrderFailsAPivot) {
   std::mt19937 rng(9);
-  Triplets t = RandomSparse(120, 0.04, rng);
-  for (std::size_t k = 0; k < t.values.size(); ++k) {
-    if (t.pattern.rows[k] == t.pattern.cols[k]) t.values[k] = 3.0 + t.pattern.rows[k] % 3;
-  }
+  Triplets t = WithDiagonalFrom3To5(RandomSparse(120, 0.04, rng));
   SparseLdlt ldlt;
   ASSERT_EQ(ldlt.Analyse(t.pattern), LdltStatus::kOk);
   ASSERT_EQ(ldlt.Factorize(t.values, 1e-8).status, LdltStatus::kOk);
@@ -258,10 +262,7 @@ TEST(SparseLdlt, ReordersWhenTheStoredOrderFailsAPivot) {
 // the factor still solves and counts the inertia.
 TEST(SparseLdlt, FactorsTheRowsFromAFailedPivotNearTheEndDensely) {
   std::mt19937 rng(11);
-  Triplets t = RandomSparse(120, 0.04, rng);
-  for (std::size_t k = 0; k < t.values.size(); ++k) {
-    if (t.pattern.rows[k] == t.pattern.cols[k]) t.values[k] = 3.0 + t.pattern.rows[k] % 3;
-  }
+  Triplets t = WithDiagonalFrom3To5(RandomSparse(120, 0.04, rng));
   const int n = t.pattern.n;
   SparseLdlt ldlt;
   ASSERT_EQ(ldlt.Analyse(t.pattern), LdltStatus::kOk);
