@@ -62,11 +62,22 @@ double LinearSolverMs(Ipopt::IpoptApplication& app) {
                 t.LinearSystemBackSolve().TotalWallclockTime());
 }
 
+// The SQP step's QPs are convex by construction: their stage costs are the world's
+// nonnegative weights (checked when the world is loaded), the slack penalties and the convex
+// part of the dynamics' curvature (MpcNlp::ConvexPart). The cost-only convexity check is skipped.
+RiccatiIpmOptions SqpQpOptions() {
+  RiccatiIpmOptions options;
+  options.max_iterations = 50;
+  options.tolerance = 1e-8;
+  options.check_convexity = false;
+  return options;
+}
+
 }  // namespace
 
 MpcSolver::MpcSolver(Ipopt::SmartPtr<MpcNlpBase> nlp, const IpoptSpec& o, MpcSolverKind kind)
     : kind_(kind),
-      qp_solver_(RiccatiIpmOptions{50, 1e-8}),
+      qp_solver_(SqpQpOptions()),
       nlp_(nlp),
       app_(IpoptApplicationFactory()),
       max_cpu_time_s_(o.max_cpu_time) {

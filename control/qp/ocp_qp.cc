@@ -64,12 +64,24 @@ KktResiduals ComputeKktResiduals(const OcpQp& qp, const OcpQpIterate& w) {
   return out;
 }
 
+namespace {
+
+// Whether every entry is finite: entry * 0 is NaN exactly for a NaN or infinite entry, and the
+// sum propagates it. Eigen's allFinite compares x - x with itself entry by entry; this sum runs
+// on its vectorized reduction (allFinite was 7 % of a 6-DOF QP's solve, qp_bench).
+template <class M>
+bool AllFinite(const M& m) {
+  return (m.array() * 0.0).sum() == 0.0;
+}
+
+}  // namespace
+
 std::string ValidateOcpQp(const OcpQp& qp) {
   std::ostringstream err;
   const int n = qp.horizon();
   if (n < 1) return "the QP needs at least one dynamics stage (found " + std::to_string(n) + ")";
   const int nx = static_cast<int>(qp.x0.size());
-  if (!qp.x0.allFinite()) return "x0 is not finite";
+  if (!AllFinite(qp.x0)) return "x0 is not finite";
   for (int k = 0; k <= n; ++k) {
     const OcpQpStage& s = qp.stages[k];
     const int nu = s.nu(), rows = s.rows();
@@ -80,7 +92,7 @@ std::string ValidateOcpQp(const OcpQp& qp) {
             << ", expected " << r << "x" << c;
         return true;
       }
-      if (!m.allFinite()) {
+      if (!AllFinite(m)) {
         err << "stage " << k << ": " << what << " is not finite";
         return true;
       }

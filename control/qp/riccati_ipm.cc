@@ -719,7 +719,7 @@ void IterateFromStart(const RiccatiIpmOptions& options, double scale, Iteration&
                       QpResult& result) {
   // Convexity is decided on the cost alone: the barrier weights of the inequality rows add a
   // positive definite term that can hide a concave cost from the iterations' factorizations.
-  const int concave_stage = it.Factorize(false);
+  const int concave_stage = options.check_convexity ? it.Factorize(false) : -1;
   if (concave_stage >= 0) {
     result.status = QpStatus::kNotConvex;
     result.message = NotConvexMessage(concave_stage);

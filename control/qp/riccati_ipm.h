@@ -66,6 +66,12 @@ struct RiccatiIpmOptions {
   // fraction to the boundary. 1e-5 took the fewest iterations on the MPC's recorded QPs of 1e-3,
   // 1e-4, 1e-5, 1e-6 and 1e-8 (bench/qp_bench: within 0.4 iterations of each other from 1e-4 on).
   double warm_start_mu = 1e-5;
+  // Decide convexity on the cost alone before iterating (see RiccatiIpm::Solve): one more
+  // Riccati factorization per solve, a sixth of the 6-DOF MPC QP's factorizations. A caller
+  // whose QPs are convex by construction may skip it; a reduced Hessian that is not positive
+  // definite at an iteration is still reported as kNotConvex, but a concave cost the barrier
+  // weights make up for is then solved as if it were convex.
+  bool check_convexity = true;
 };
 
 // A start for the interior point, e.g. a neighbouring QP's solution (the previous control
@@ -110,7 +116,8 @@ class RiccatiIpm {
   virtual ~RiccatiIpm();
   // Cold start: inputs zero, states rolled out, slacks at the rows' values (at least one) and
   // multipliers at the data's scale over the slack. A cost that is not convex on the dynamics
-  // (its own Riccati recursion, without the inequality rows) is reported before iterating.
+  // (its own Riccati recursion, without the inequality rows) is reported before iterating
+  // (unless RiccatiIpmOptions::check_convexity is off).
   // The iterations allocate nothing: their storage is sized by the first QP of a shape and
   // reused by the next solves (an MPC solves one QP of the same shape per control period), so
   // one solver must not run two solves at once. Virtual so that a caller can observe the QPs

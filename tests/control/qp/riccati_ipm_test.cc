@@ -605,12 +605,45 @@ TEST(RiccatiIpm, ConcaveInputCostIsReportedNotConvex) {
   EXPECT_TRUE(AllFinite(r.solution));
 }
 
+// The cost-only convexity check decides a status and nothing else: skipped, a convex QP's
+// solve is the same bit for bit; a cost concave enough that the barrier weights do not make up
+// for it is still reported, at the first iteration's factorization.
+TEST(RiccatiIpm, SkippingTheConvexityCheckChangesNoConvexSolve) {
+  RiccatiIpmOptions unchecked;
+  unchecked.check_convexity = false;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const OcpQp qp = RandomQp(seed, 8, 2, 15, seed % 3);
+    const QpResult checked = RiccatiIpm().Solve(qp);
+    const QpResult skipped = RiccatiIpm(unchecked).Solve(qp);
+    ASSERT_TRUE(checked.ok()) << checked.message;
+    EXPECT_EQ(skipped.status, checked.status);
+    EXPECT_EQ(skipped.iterations, checked.iterations);
+    for (size_t k = 0; k < checked.solution.x.size(); ++k) {
+      EXPECT_EQ(skipped.solution.x[k], checked.solution.x[k]) << "seed " << seed << " stage " << k;
+      EXPECT_EQ(skipped.solution.u[k], checked.solution.u[k]) << "seed " << seed << " stage " << k;
+      EXPECT_EQ(skipped.solution.lambda[k], checked.solution.lambda[k]) << "stage " << k;
+    }
+  }
+  OcpQp concave = RandomQp(4, 4, 2, 6, 0);
+  concave.stages[3].R = -1e6 * Eigen::MatrixXd::Identity(2, 2);
+  concave.stages[3].S.setZero();
+  const QpResult r = RiccatiIpm(unchecked).Solve(concave);
+  EXPECT_EQ(r.status, QpStatus::kNotConvex) << QpStatusName(r.status);
+  EXPECT_TRUE(AllFinite(r.solution));
+}
+
 TEST(RiccatiIpm, MalformedQpsAreRejectedWithTheStageAndBlock) {
   OcpQp qp = RandomQp(2, 4, 2, 5, 0);
   qp.stages[2].q[1] = std::numeric_limits<double>::quiet_NaN();
   QpResult r = RiccatiIpm().Solve(qp);
   EXPECT_EQ(r.status, QpStatus::kInvalidInput);
   EXPECT_EQ(r.message, "stage 2: q is not finite");
+
+  qp = RandomQp(2, 4, 2, 5, 0);
+  qp.stages[0].A(1, 2) = -std::numeric_limits<double>::infinity();
+  r = RiccatiIpm().Solve(qp);
+  EXPECT_EQ(r.status, QpStatus::kInvalidInput);
+  EXPECT_EQ(r.message, "stage 0: A is not finite");
 
   qp = RandomQp(2, 4, 2, 5, 0);
   qp.stages[1].B.resize(4, 3);
