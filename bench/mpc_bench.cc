@@ -3,10 +3,11 @@
 // models on the paper's worlds. Reports the solve-time median, p95 and max, iterations and the
 // closed-loop real-time factor (simulated / wall time). With --profile, also the split of a mean
 // solve (ms) into our TNLP callbacks (f, grad f, g, Jacobian, Hessian), the linear solver (MUMPS)
-// and Ipopt itself. ClosedLoop/gp_mpc_* runs the GP-MPC of the 6-DOF case's world
-// (worlds/gp/track_spiral_feasible_gp_mpc.yaml: the spiral of the GP issue's headline, the same
-// plant and MPC configuration plus the world's residual GP, trained once outside the timing) next
-// to its MPC.
+// and Ipopt itself; for sqp_rti into building the QP (linearize), solving it (qp) and the rest
+// (ipopt column: the step's bookkeeping). ClosedLoop/gp_mpc_* runs the GP-MPC of the 6-DOF case's
+// world (worlds/gp/track_spiral_feasible_gp_mpc.yaml: the spiral of the GP issue's headline, the
+// same plant and MPC configuration plus the world's residual GP, trained once outside the timing)
+// next to its MPC.
 //   build-*/mpc_bench --benchmark_counters_tabular=true [--profile] [--linear_solver=mumps|ldlt]
 // Targets (issue 14): Ipopt horizontal p=15 <= 3 ms, 3-D p=10 <= 5 ms, 6-DOF p=20 <= 5 ms median,
 // closed loop >= 30x real time, GP-MPC <= 1.5x its MPC; sqp_rti horizontal <= 0.3 ms,
@@ -83,7 +84,7 @@ void ClosedLoop(benchmark::State& state, const std::string& world_file, double s
   state.counters["realtime_factor"] = simulated / wall;
   if (g_profile) {
     for (const char* key : {"f_ms", "grad_f_ms", "g_ms", "jac_g_ms", "h_ms", "linear_solver_ms",
-                            "ipopt_ms", "wall_ms"}) {
+                            "linearize_ms", "qp_ms", "ipopt_ms", "wall_ms"}) {
       state.counters[std::string("mean_") + key] = profile.at(key);
     }
   }

@@ -60,6 +60,7 @@ class MpcController final : public Controller {
   // Profile sums over all solves (metrics group "mpc_profile", per-solve means).
   CallbackTimes callback_sum_;
   double linear_solver_sum_ms_ = 0.0;
+  double linearize_sum_ms_ = 0.0, qp_sum_ms_ = 0.0;  // sqp_rti
   double wall_sum_ms_ = 0.0;
   std::vector<std::string> log_;
 };
@@ -119,6 +120,8 @@ void MpcController::FillObstacles(const ControlRequest& request, MpcParameters* 
 void MpcController::AddProfile(const SolveOutcome& out) {
   callback_sum_ += out.callbacks;
   linear_solver_sum_ms_ += out.linear_solver_ms;
+  linearize_sum_ms_ += out.linearize_ms;
+  qp_sum_ms_ += out.qp_ms;
   wall_sum_ms_ += out.wall_ms;
 }
 
@@ -242,7 +245,9 @@ void MpcController::ReportMetrics(
   }
   if (extension_.obstacle_growth) m["tightening_max_m"] = max_tightening_;
   guidance_.ReportMetrics(metrics);
-  // Where a solve's wall time goes, mean ms per solve: our callbacks, MUMPS, Ipopt itself.
+  // Where a solve's wall time goes, mean ms per solve: with Ipopt our callbacks, the linear
+  // solver and Ipopt itself; with sqp_rti building the QP and solving it, and the step's
+  // bookkeeping as ipopt_ms (the rest of the wall time either way).
   std::map<std::string, double>& profile = (*metrics)["mpc_profile"];
   const double n = std::max(1, stats_.solves());
   profile["f_ms"] = callback_sum_.f / n;
@@ -252,7 +257,11 @@ void MpcController::ReportMetrics(
   profile["h_ms"] = callback_sum_.h / n;
   profile["callbacks_ms"] = callback_sum_.total() / n;
   profile["linear_solver_ms"] = linear_solver_sum_ms_ / n;
-  profile["ipopt_ms"] = (wall_sum_ms_ - callback_sum_.total() - linear_solver_sum_ms_) / n;
+  profile["linearize_ms"] = linearize_sum_ms_ / n;
+  profile["qp_ms"] = qp_sum_ms_ / n;
+  profile["ipopt_ms"] = (wall_sum_ms_ - callback_sum_.total() - linear_solver_sum_ms_ -
+                         linearize_sum_ms_ - qp_sum_ms_) /
+                        n;
   profile["wall_ms"] = wall_sum_ms_ / n;
 }
 

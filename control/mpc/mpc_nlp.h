@@ -75,6 +75,9 @@ struct SqpStepOutcome {
   int qp_iterations = 0;
   double step_norm = 0.0;  // infinity norm of the primal step
   std::string status;      // the QP solver's status and message, for logs
+  // Where the step's time went (ms): building the QP (the dynamics' and obstacles' derivatives
+  // at the point, LinearizedQp) and solving it (its start and the interior point).
+  double linearize_ms = 0.0, qp_ms = 0.0;
 };
 
 class MpcNlpBase : public Ipopt::TNLP {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -141,8 +142,13 @@ class MpcNlp final : public MpcNlpBase {
 
   SqpStepOutcome SqpStep(const RiccatiIpm& qp_solver) override {
     SqpStepOutcome out;
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point start = Clock::now();
     const OcpQp& qp = LinearizedQp();
+    const Clock::time_point linearized = Clock::now();
     const QpResult r = qp_solver.Solve(qp, qp_rows_.valid ? &QpStartFromLastSolution(qp) : nullptr);
+    out.linearize_ms = std::chrono::duration<double, std::milli>(linearized - start).count();
+    out.qp_ms = std::chrono::duration<double, std::milli>(Clock::now() - linearized).count();
     out.qp_iterations = r.iterations;
     out.status = QpStatusName(r.status);
     if (!r.message.empty()) out.status += ": " + r.message;

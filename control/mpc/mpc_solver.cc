@@ -194,6 +194,8 @@ SolveOutcome MpcSolver::SolveSqp(bool warm) {
   for (int i = 0; i < steps; ++i) {
     const SqpStepOutcome step = nlp_->SqpStep(qp_solver_);
     out.iterations += step.qp_iterations;
+    out.linearize_ms += step.linearize_ms;
+    out.qp_ms += step.qp_ms;
     out.status = step.status;
     if (step.ok || step.inexact) {
       // The stored solution is this step's: a converged earlier cold step does not make an

@@ -26,6 +26,9 @@ struct SolveOutcome {
   // wall_ms is Ipopt itself.
   CallbackTimes callbacks;
   double linear_solver_ms = 0.0;
+  // sqp_rti instead: building the QPs and solving them (SqpStepOutcome); the rest of wall_ms is
+  // the step's own bookkeeping.
+  double linearize_ms = 0.0, qp_ms = 0.0;
 };
 
 class MpcSolver {
