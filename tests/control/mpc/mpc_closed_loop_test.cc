@@ -254,28 +254,40 @@ TEST(MpcClosedLoopTest, Tracking6dofFollowsAFeasibleSpiral) {
 // u <= 1.55 m/s bound with u' >= 0 (no braking), measured speed above the bound (the noise and
 // the hold), where most QPs hit their iteration limit degenerate but at a feasible step. Those
 // steps are taken as inexact solves (MpcNlp::SqpStep); rejecting them applied the stored plan
-// until it ran out and diverged: 35.2 m mean error, 356 of 400 solves failed. Ipopt on the same
-// world and span: 1.99 m; sqp_rti with the inexact steps and the QP's centring floor 2.13 m
-// (over the world's whole 100 s, scripts/solver_quality_table.py: 3.17 against 2.89 m, 1.10x).
-// The bound, 1.5x Ipopt's, tells a loop that follows from one that diverges without pinning the
-// rounding of the QP.
+// until it ran out and diverged: 35.2 m mean error, 356 of 400 solves failed.
+// One noise seed's error is a draw from a wide spread, and rounding re-draws it: the same source
+// gave 2.13 m on one machine and 2.75 m on another at seed 1 (code picked by the CPU's features,
+// glibc's exp among them, rounds differently).
+// Measured on this world over noise seeds 1-20 (`auvsim run` of it, `--seed N`): sqp_rti
+// 2.06-6.59 m, mean 3.89, 0-41 of 400 solves failed; Ipopt (max_iter 200, as the paper world)
+// 1.98-7.99 m, mean 3.17, none failed. So the test runs six seeds and bounds their mean by
+// twice Ipopt's mean on the same six (2.80 m): about three standard errors of the six-seed mean
+// (sd 1.46 m over the 20) above sqp_rti's expected 3.89 m, so a harmless rounding change does not
+// fail it, while a loop that diverges on one seed (35 m) does. No seed may lose a fifth of its
+// solves.
 TEST(MpcClosedLoopTest, SqpRtiFollowsThePaperExactSpiralNearIpoptsError) {
-  LoopResult r = RunLoop(
-      SpiralTrackingWorld("{x: 35, y: 0, z: 0, psi: 1.570796327}",
-                          "{kind: spiral, radius: 10, omega: 0.2, phase: 15, climb: 0.08, z0: 5}",
-                          R"(    solver: sqp_rti
+  constexpr int kSeeds = 6;
+  constexpr double kIpoptMeanError = 2.80;  // m, seeds 1-6 with Ipopt, the same world and span
+  double error_sum = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    LoopResult r = RunLoop(SpiralTrackingWorld(
+        "{x: 35, y: 0, z: 0, psi: 1.570796327}",
+        "{kind: spiral, radius: 10, omega: 0.2, phase: 15, climb: 0.08, z0: 5}",
+        R"(    solver: sqp_rti
     input_min: [0, -0.436332313, -0.436332313, -0.05, -0.5235987756, -0.5235987756]
     input_max: [4.4, 0.436332313, 0.436332313, 0.05, 0.5235987756, 0.5235987756]
     state_min: [0, -0.5, -0.5, -0.3490658504, -0.5235987756, -0.5235987756, -.inf, -.inf, -.inf, -.inf, -1.396263402, -.inf]
     state_max: [1.55, 0.5, 0.5, 0.3490658504, 0.5235987756, 0.5235987756, .inf, .inf, .inf, .inf, 1.396263402, .inf]
 )",
-                          "noise: {measurement_variance: 1e-5}\n"));
-  constexpr double kIpoptMeanError = 1.99;  // m, the same world and span with Ipopt
-  EXPECT_LT(r.mean_tracking_error, 1.5 * kIpoptMeanError);
-  EXPECT_LE(r.mpc["failures"], 0.05 * r.mpc["solves"]);
-  EXPECT_GT(r.mpc["inexact"], 0.0);  // the degenerate QPs this test is about still occur
-  std::cout << "mean error " << r.mean_tracking_error << " m, failures " << r.mpc["failures"]
-            << ", inexact " << r.mpc["inexact"] << " of " << r.mpc["solves"] << "\n";
+        "noise: {measurement_variance: 1e-5, seed: " + std::to_string(seed) + "}\n"));
+    error_sum += r.mean_tracking_error;
+    EXPECT_LE(r.mpc["failures"], 0.2 * r.mpc["solves"]) << "seed " << seed;
+    EXPECT_GT(r.mpc["inexact"], 0.0) << "seed " << seed;  // the degenerate QPs still occur
+    std::cout << "seed " << seed << ": mean error " << r.mean_tracking_error << " m, failures "
+              << r.mpc["failures"] << ", inexact " << r.mpc["inexact"] << " of " << r.mpc["solves"]
+              << "\n";
+  }
+  EXPECT_LT(error_sum / kSeeds, 2.0 * kIpoptMeanError);
 }
 
 TEST(MpcClosedLoopTest, FailedSolvesAreCountedLoggedAndNeverCrash) {
