@@ -3,8 +3,8 @@
 // models on the paper's worlds. Reports the solve-time median, p95 and max, iterations and the
 // closed-loop real-time factor (simulated / wall time). With --profile, also the split of a mean
 // solve (ms) into our TNLP callbacks (f, grad f, g, Jacobian, Hessian), the linear solver (MUMPS)
-// and Ipopt itself; for sqp_rti into building the QP (linearize), solving it (qp) and the rest
-// (ipopt column: the step's bookkeeping). ClosedLoop/gp_mpc_* runs the GP-MPC of the 6-DOF case's
+// and Ipopt itself (rest); for sqp_rti into building the QP (linearize), solving it (qp) and the
+// step's bookkeeping (rest). ClosedLoop/gp_mpc_* runs the GP-MPC of the 6-DOF case's
 // world (worlds/gp/track_spiral_feasible_gp_mpc.yaml: the spiral of the GP issue's headline, the
 // same plant and MPC configuration plus the world's residual GP, trained once outside the timing)
 // next to its MPC.
@@ -84,7 +84,7 @@ void ClosedLoop(benchmark::State& state, const std::string& world_file, double s
   state.counters["realtime_factor"] = simulated / wall;
   if (g_profile) {
     for (const char* key : {"f_ms", "grad_f_ms", "g_ms", "jac_g_ms", "h_ms", "linear_solver_ms",
-                            "linearize_ms", "qp_ms", "ipopt_ms", "wall_ms"}) {
+                            "linearize_ms", "qp_ms", "rest_ms", "wall_ms"}) {
       state.counters[std::string("mean_") + key] = profile.at(key);
     }
   }

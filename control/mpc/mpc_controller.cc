@@ -245,9 +245,9 @@ void MpcController::ReportMetrics(
   }
   if (extension_.obstacle_growth) m["tightening_max_m"] = max_tightening_;
   guidance_.ReportMetrics(metrics);
-  // Where a solve's wall time goes, mean ms per solve: with Ipopt our callbacks, the linear
-  // solver and Ipopt itself; with sqp_rti building the QP and solving it, and the step's
-  // bookkeeping as ipopt_ms (the rest of the wall time either way).
+  // Where a solve's wall time goes, mean ms per solve: with Ipopt our callbacks and the linear
+  // solver, with sqp_rti building the QP and solving it; rest_ms is the rest of the wall time
+  // (Ipopt itself, or the SQP step's bookkeeping).
   std::map<std::string, double>& profile = (*metrics)["mpc_profile"];
   const double n = std::max(1, stats_.solves());
   profile["f_ms"] = callback_sum_.f / n;
@@ -259,9 +259,9 @@ void MpcController::ReportMetrics(
   profile["linear_solver_ms"] = linear_solver_sum_ms_ / n;
   profile["linearize_ms"] = linearize_sum_ms_ / n;
   profile["qp_ms"] = qp_sum_ms_ / n;
-  profile["ipopt_ms"] = (wall_sum_ms_ - callback_sum_.total() - linear_solver_sum_ms_ -
-                         linearize_sum_ms_ - qp_sum_ms_) /
-                        n;
+  profile["rest_ms"] = (wall_sum_ms_ - callback_sum_.total() - linear_solver_sum_ms_ -
+                        linearize_sum_ms_ - qp_sum_ms_) /
+                       n;
   profile["wall_ms"] = wall_sum_ms_ / n;
 }
 
