@@ -260,15 +260,16 @@ TEST(MpcClosedLoopTest, Tracking6dofFollowsAFeasibleSpiral) {
 // glibc's exp among them, rounds differently).
 // Measured on this world over noise seeds 1-20 (`auvsim run` of it, `--seed N`): sqp_rti
 // 2.06-6.59 m, mean 3.89, 0-41 of 400 solves failed; Ipopt (max_iter 200, as the paper world)
-// 1.98-7.99 m, mean 3.17, none failed. So the test runs six seeds and bounds their mean by
-// twice Ipopt's mean on the same six (2.80 m): about three standard errors of the six-seed mean
-// (sd 1.46 m over the 20) above sqp_rti's expected 3.89 m, so a harmless rounding change does not
-// fail it, while a loop that diverges on one seed (35 m) does. No seed may lose a fifth of its
-// solves.
+// 1.98-7.99 m, mean 3.17, none failed. So the test runs six seeds and keeps the single-seed
+// test's bounds on them: the mean error within 1.5x Ipopt's mean on the same six (2.80 m, so
+// 4.20 m), and at most 5 % of all their solves failed (48 of 2400 here; the diverging loop lost
+// 356 of 400). The margin is thin: sqp_rti's 3.59 m here is one standard error of a six-seed mean
+// (0.60 m, from the 20 seeds' sd 1.46 m) below the bound, its 20-seed mean 3.89 m half of one, so
+// a change that re-draws the rounding may need more seeds rather than a wider bound.
 TEST(MpcClosedLoopTest, SqpRtiFollowsThePaperExactSpiralNearIpoptsError) {
   constexpr int kSeeds = 6;
   constexpr double kIpoptMeanError = 2.80;  // m, seeds 1-6 with Ipopt, the same world and span
-  double error_sum = 0.0;
+  double error_sum = 0.0, failures = 0.0, solves = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     LoopResult r = RunLoop(SpiralTrackingWorld(
         "{x: 35, y: 0, z: 0, psi: 1.570796327}",
@@ -281,13 +282,15 @@ TEST(MpcClosedLoopTest, SqpRtiFollowsThePaperExactSpiralNearIpoptsError) {
 )",
         "noise: {measurement_variance: 1e-5, seed: " + std::to_string(seed) + "}\n"));
     error_sum += r.mean_tracking_error;
-    EXPECT_LE(r.mpc["failures"], 0.2 * r.mpc["solves"]) << "seed " << seed;
+    failures += r.mpc["failures"];
+    solves += r.mpc["solves"];
     EXPECT_GT(r.mpc["inexact"], 0.0) << "seed " << seed;  // the degenerate QPs still occur
     std::cout << "seed " << seed << ": mean error " << r.mean_tracking_error << " m, failures "
               << r.mpc["failures"] << ", inexact " << r.mpc["inexact"] << " of " << r.mpc["solves"]
               << "\n";
   }
-  EXPECT_LT(error_sum / kSeeds, 2.0 * kIpoptMeanError);
+  EXPECT_LT(error_sum / kSeeds, 1.5 * kIpoptMeanError);
+  EXPECT_LE(failures, 0.05 * solves);
 }
 
 TEST(MpcClosedLoopTest, FailedSolvesAreCountedLoggedAndNeverCrash) {
